@@ -1,0 +1,1 @@
+"""Deciding agents: the Agent protocol and its implementations."""

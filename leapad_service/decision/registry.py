@@ -1,0 +1,35 @@
+"""Agents by name, so the CLI and worker processes can build them from plain strings."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from leapad_service.config import Settings
+from leapad_service.decision.agent import Agent
+from leapad_service.decision.reference import AlwaysAccelerateAgent, IdleAgent, SumoExpertAgent
+
+AgentFactory = Callable[[Settings], Agent]
+
+_FACTORIES: dict[str, AgentFactory] = {
+    SumoExpertAgent.name: lambda settings: SumoExpertAgent(),
+    AlwaysAccelerateAgent.name: lambda settings: AlwaysAccelerateAgent(),
+    IdleAgent.name: lambda settings: IdleAgent(),
+}
+
+
+class UnknownAgentError(ValueError):
+    """The agent name is not registered."""
+
+
+def agent_names() -> list[str]:
+    """Names accepted by :func:`make_agent`."""
+    return sorted(_FACTORIES)
+
+
+def make_agent(name: str, settings: Settings) -> Agent:
+    """Build the agent called ``name``."""
+    try:
+        factory = _FACTORIES[name]
+    except KeyError:
+        raise UnknownAgentError(f"unknown agent '{name}'; choose one of: {', '.join(agent_names())}") from None
+    return factory(settings)

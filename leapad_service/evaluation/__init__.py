@@ -1,0 +1,1 @@
+"""Batch evaluation: expanding case lists, writing and resuming results, summaries."""

@@ -1,0 +1,50 @@
+"""``leapad eval``: score one agent over many cases in parallel, writing a resumable results directory."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from tqdm import tqdm
+
+from leapad_service.config import Settings
+from leapad_service.evaluation.results import ResultsStore, RunHeader
+from leapad_service.schemas import RunSummary
+from leapad_service.sim.runner import EpisodeTask, TaskOutput, run_tasks
+
+
+def evaluate(
+    cases: list[str],
+    agent: str,
+    out_dir: str | Path,
+    settings: Settings,
+    *,
+    workers: int = 1,
+    seed: int | None = None,
+    resume: bool = False,
+    net: str | None = None,
+    progress: bool = True,
+) -> tuple[ResultsStore, RunSummary]:
+    """Evaluate ``agent`` on ``cases`` and write ``out_dir``; returns the store and the run summary."""
+    seed = settings.seed if seed is None else seed
+    store = ResultsStore(
+        out_dir, RunHeader(agent=agent, seed=seed, settings=settings.model_dump(mode="json")), resume=resume
+    )
+    dump = settings.model_dump()
+    todo = [
+        EpisodeTask(case=c, agent=agent, seed=seed, net=net, settings=dump)
+        for c in cases if not (resume and store.is_scored(c))
+    ]
+    bar = tqdm(total=len(todo), desc=f"eval {agent}", unit="case", disable=not progress)
+
+    def on_done(out: TaskOutput) -> None:
+        store.add(out.result, out.frames)
+        bar.set_postfix_str(f"{out.result.case_id}: DS {out.result.ds:.0f}", refresh=False)
+        bar.update()
+
+    try:
+        if todo:
+            run_tasks(todo, workers, on_done)
+    finally:
+        bar.close()
+    store.write()
+    return store, store.summary()

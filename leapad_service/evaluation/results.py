@@ -1,0 +1,156 @@
+"""The results directory of a run: results.json, results.csv, results.md and per-case frame logs.
+
+Every finished case rewrites the files atomically, so an interrupted run loses nothing and ``--resume``
+continues from what is on disk.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import tempfile
+from pathlib import Path
+
+from pydantic import BaseModel, Field
+
+from leapad_service.evaluation.summary import summarize
+from leapad_service.schemas import CaseResult, CaseStatus, Frame, InfractionType, RunSummary
+
+
+class RunHeader(BaseModel):
+    """What identifies a run, so ``--resume`` never mixes results of different agents or seeds."""
+
+    agent: str
+    seed: int
+    settings: dict = Field(default_factory=dict)
+
+
+class ResumeMismatchError(ValueError):
+    """``--resume`` into a directory that holds another run."""
+
+
+def _atomic_write(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    with os.fdopen(fd, "w", encoding="utf-8") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+
+
+def frames_file_name(case_id: str) -> str:
+    """File name of a case's frame log inside ``DIR/frames``."""
+    safe = "".join(ch if ch.isalnum() or ch in "-._" else "_" for ch in case_id.strip("/."))
+    return f"{safe}.jsonl"
+
+
+class ResultsStore:
+    """Reads and writes one run's results directory."""
+
+    def __init__(self, out_dir: str | Path, header: RunHeader, resume: bool) -> None:
+        self.dir = Path(out_dir)
+        self.header = header
+        self.results: dict[str, CaseResult] = {}
+        (self.dir / "frames").mkdir(parents=True, exist_ok=True)
+        path = self.dir / "results.json"
+        if resume and path.exists():
+            data = json.loads(path.read_text(encoding="utf-8"))
+            old = RunHeader.model_validate(data.get("run", {}))
+            if (old.agent, old.seed) != (header.agent, header.seed):
+                raise ResumeMismatchError(
+                    f"{path} holds agent '{old.agent}' seed {old.seed}, not agent '{header.agent}' seed "
+                    f"{header.seed}: use another --out directory"
+                )
+            for raw in data.get("cases", []):
+                res = CaseResult.model_validate(raw)
+                self.results[res.case] = res
+
+    def is_scored(self, case: str) -> bool:
+        """Whether ``case`` already has a scored result (failed cases run again on resume)."""
+        res = self.results.get(case)
+        return res is not None and res.status is CaseStatus.SCORED
+
+    def add(self, result: CaseResult, frames: list[Frame]) -> None:
+        """Record one finished case and rewrite every results file."""
+        self.results[result.case] = result
+        if frames:
+            lines = "".join(f.model_dump_json() + "\n" for f in frames)
+            _atomic_write(self.dir / "frames" / frames_file_name(result.case_id), lines)
+        self.write()
+
+    def ordered(self) -> list[CaseResult]:
+        """The results in case-path order."""
+        return [self.results[k] for k in sorted(self.results)]
+
+    def summary(self) -> RunSummary:
+        """Run-level statistics."""
+        return summarize(self.ordered())
+
+    def write(self) -> None:
+        """Write results.json, results.csv and results.md."""
+        results = self.ordered()
+        summary = summarize(results)
+        doc = {
+            "run": self.header.model_dump(mode="json"),
+            "summary": summary.model_dump(mode="json"),
+            "cases": [r.model_dump(mode="json", by_alias=True) for r in results],
+        }
+        _atomic_write(self.dir / "results.json", json.dumps(doc, indent=2) + "\n")
+        _atomic_write(self.dir / "results.csv", to_csv(results))
+        _atomic_write(self.dir / "results.md", to_markdown(results, summary, self.header.agent))
+
+
+def to_csv(results: list[CaseResult]) -> str:
+    """One row per case, infraction counts by type in their own columns."""
+    types = [t.value for t in InfractionType]
+    buf = io.StringIO()
+    writer = csv.writer(buf)
+    writer.writerow(
+        ["case", "case_id", "agent", "seed", "status", "end_reason", "ds", "rc", "is", *types,
+         "route_length_m", "sim_time_s", "wall_time_s", "decisions", "error"]
+    )
+    for r in results:
+        counts = {t: 0 for t in types}
+        for inf in r.infractions:
+            counts[inf.type.value] += 1
+        writer.writerow(
+            [r.case, r.case_id, r.agent, r.seed, r.status.value, r.end_reason.value if r.end_reason else "",
+             r.ds, r.rc, r.is_, *counts.values(), r.route_length_m, r.sim_time_s, r.wall_time_s, r.decisions,
+             r.error or ""]
+        )
+    return buf.getvalue()
+
+
+def _abbrev(r: CaseResult) -> str:
+    if r.error:
+        return r.error.replace("|", "/")[:120]
+    names = [inf.type.value for inf in r.infractions]
+    return ", ".join(f"{n} x{names.count(n)}" for n in dict.fromkeys(names)) or "-"
+
+
+def to_markdown(results: list[CaseResult], summary: RunSummary, agent: str) -> str:
+    """A per-case table followed by the run summary."""
+    lines = [
+        f"# Results: agent `{agent}`",
+        "",
+        "| case | status | end | DS | RC | IS | infractions | route [m] | sim [s] |",
+        "|---|---|---|---:|---:|---:|---|---:|---:|",
+    ]
+    for r in results:
+        end = r.end_reason.value if r.end_reason else ""
+        lines.append(
+            f"| {r.case_id} | {r.status.value} | {end} | {r.ds:.1f} | {r.rc:.1f} | {r.is_:.1f} | {_abbrev(r)} "
+            f"| {r.route_length_m:.0f} | {r.sim_time_s:.0f} |"
+        )
+    lines += ["", summary_markdown(summary), ""]
+    return "\n".join(lines)
+
+
+def summary_markdown(s: RunSummary) -> str:
+    """The summary block: mean ± std of DS, RC, IS and infractions per km."""
+    per_km = ", ".join(f"{k} {v:.2f}" for k, v in s.infractions_per_km.items() if v) or "none"
+    return (
+        f"**{s.scored}/{s.cases} scored, {s.failed} failed.** "
+        f"DS {s.ds_mean:.1f} ± {s.ds_std:.1f} · RC {s.rc_mean:.1f} ± {s.rc_std:.1f} · "
+        f"IS {s.is_mean:.1f} ± {s.is_std:.1f} · {s.km_driven:.2f} km driven · infractions/km: {per_km}"
+    )

@@ -1,0 +1,34 @@
+"""Run-level statistics over case results (the CARLA leaderboard's global metrics)."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import numpy as np
+
+from leapad_service.schemas import CaseResult, CaseStatus, InfractionType, RunSummary
+
+
+def summarize(results: list[CaseResult]) -> RunSummary:
+    """Mean and std of DS, RC, IS over the scored cases, and infractions per km driven.
+
+    Kilometres driven follow the leaderboard: the sum of route length x RC / 100.
+    """
+    scored = [r for r in results if r.status is CaseStatus.SCORED]
+    counts = Counter(inf.type.value for r in scored for inf in r.infractions)
+    all_types = {t.value: counts.get(t.value, 0) for t in InfractionType}
+    if not scored:
+        return RunSummary(cases=len(results), scored=0, failed=len(results), infractions=all_types)
+    ds = np.array([r.ds for r in scored])
+    rc = np.array([r.rc for r in scored])
+    is_ = np.array([r.is_ for r in scored])
+    km = float(sum(r.route_length_m / 1000.0 * r.rc / 100.0 for r in scored))
+    per_km = {k: (v / km if km > 0 else 0.0) for k, v in all_types.items()}
+    return RunSummary(
+        cases=len(results), scored=len(scored), failed=len(results) - len(scored),
+        ds_mean=round(float(ds.mean()), 3), ds_std=round(float(ds.std()), 3),
+        rc_mean=round(float(rc.mean()), 3), rc_std=round(float(rc.std()), 3),
+        is_mean=round(float(is_.mean()), 3), is_std=round(float(is_.std()), 3),
+        km_driven=round(km, 4), infractions=all_types,
+        infractions_per_km={k: round(v, 4) for k, v in per_km.items()},
+    )

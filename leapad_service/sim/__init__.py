@@ -1,0 +1,1 @@
+"""The co-simulation loop: cases, the libsumo world, the action executor, scoring and the parallel runner."""

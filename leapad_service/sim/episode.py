@@ -1,0 +1,93 @@
+"""One closed-loop episode: SUMO steps, the agent decides at its rate, the executor drives, scoring watches."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from leapad_service.config import Settings
+from leapad_service.decision.agent import Agent
+from leapad_service.schemas import CaseResult, CaseSpec, CaseStatus, Decision, Frame
+from leapad_service.sim.executor import ActionExecutor
+from leapad_service.sim.scoring import ScoreKeeper, route_timeout_s
+from leapad_service.sim.world import SumoWorld
+
+
+@dataclass
+class EpisodeOutput:
+    """An episode's result plus its per-decision frames (kept apart: frames are large)."""
+
+    result: CaseResult
+    frames: list[Frame] = field(default_factory=list)
+
+
+def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> EpisodeOutput:
+    """Drive ``spec`` with ``agent`` until the route is completed, the ego is blocked or time runs out.
+
+    Raises :class:`~leapad_service.sim.case.CaseError` when SUMO cannot run the case.
+    """
+    wall0 = time.perf_counter()
+    world = SumoWorld(settings)
+    world.start(spec, seed)
+    world.wait_for_ego()
+    agent.reset(spec)
+    native = agent.native_driver
+    setup = world.take_control(native)
+    route_length = setup.route.length - setup.start_progress_m
+    scorer = ScoreKeeper(
+        cfg=settings.scoring, route_length_m=route_length, start_time=setup.time,
+        start_progress_m=setup.start_progress_m,
+        timeout_s=route_timeout_s(settings.scoring, route_length, setup.speed_limit),
+    )
+    executor = ActionExecutor(settings, setup.limits)
+    executor.reset(world.speed)
+    frames: list[Frame] = []
+    latencies: list[float] = []
+    facts = world.facts()
+    lane_change = 0
+    while True:
+        if world.step_count % settings.decision_steps == 0:
+            observation = world.observe(facts, executor.target_speed)
+            t0 = time.perf_counter()
+            decision: Decision = agent.decide(observation)
+            latency_ms = (time.perf_counter() - t0) * 1000.0
+            latencies.append(latency_ms)
+            frames.append(
+                Frame(
+                    time=facts.time, speed=facts.speed, target_speed=executor.target_speed,
+                    progress_m=facts.progress_m, action=decision.action, reasoning=decision.reasoning,
+                    latency_ms=round(latency_ms, 4),
+                )
+            )
+            if not native:
+                lane_change = executor.apply(decision.action) or world.route_lane_offset()
+        if not native:
+            # The route lane request stays pending until the target lane has room.
+            if lane_change and world.change_lane(1 if lane_change > 0 else -1):
+                lane_change = 0
+            world.command_speed(executor.next_speed(world.speed))
+        world.step()
+        if not world.ego_present():
+            if world.ego_arrived():
+                scorer.arrived()
+            else:
+                scorer.lost()
+            break
+        facts = world.facts()
+        scorer.update(facts)
+        if scorer.end_reason is not None:
+            break
+    lat = np.asarray(latencies) if latencies else np.zeros(1)
+    result = CaseResult(
+        case=str(spec.path), case_id=spec.case_id, agent=agent.name, seed=seed, status=CaseStatus.SCORED,
+        end_reason=scorer.end_reason,
+        ds=round(scorer.driving_score, 4), rc=round(scorer.rc, 4), is_=round(scorer.infraction_score * 100.0, 4),
+        infractions=scorer.infractions, route_length_m=round(route_length, 2),
+        sim_time_s=round(world.time() - setup.time, 2), wall_time_s=round(time.perf_counter() - wall0, 3),
+        decisions=len(frames), decision_latency_ms_mean=round(float(lat.mean()), 4),
+        decision_latency_ms_p99=round(float(np.percentile(lat, 99)), 4),
+    )
+    return EpisodeOutput(result=result, frames=frames)
+

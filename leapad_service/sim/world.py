@@ -1,0 +1,281 @@
+"""The libsumo world: starts a case, reads the ego's state each step and applies the executor's commands.
+
+This is the only module of the loop that talks to libsumo. One simulation lives per process (libsumo's
+limit), so :func:`sumo_binary` / :class:`SumoWorld` reuse it with ``libsumo.load`` between episodes.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+import libsumo
+import sumo
+
+from leapad_service.config import Settings
+from leapad_service.schemas import CaseSpec, EgoState, Observation, TrafficLightAhead
+from leapad_service.sim.case import CaseError
+from leapad_service.sim.executor import VehicleLimits
+from leapad_service.sim.route import RouteGeometry
+from leapad_service.sim.scoring import ActorKind, Approach, Contact, StepFacts
+
+_EGO_VARS = (
+    libsumo.VAR_SPEED,
+    libsumo.VAR_ACCELERATION,
+    libsumo.VAR_POSITION,
+    libsumo.VAR_ANGLE,
+    libsumo.VAR_LANE_ID,
+    libsumo.VAR_LANE_INDEX,
+    libsumo.VAR_LANEPOSITION,
+    libsumo.VAR_ROUTE_INDEX,
+)
+#: speed mode with every check off (sumo-notes): the agent alone keeps the ego safe
+UNSAFE_SPEED_MODE = 32
+#: lane-change mode with SUMO's own lane changing off; only the executor's requests happen
+EXECUTOR_LANE_CHANGE_MODE = 0
+#: extra look-ahead beyond the stop zone at which the next link's state is read [m]
+_APPROACH_MARGIN_M = 6.0
+
+_started = False
+
+
+def sumo_binary() -> str:
+    """Path of the ``sumo`` binary shipped by the eclipse-sumo wheel (no SUMO_HOME needed)."""
+    return os.path.join(sumo.SUMO_HOME, "bin", "sumo")
+
+
+@dataclass(frozen=True)
+class EgoSetup:
+    """What the loop learns about the ego once SUMO has inserted it."""
+
+    route: RouteGeometry
+    start_progress_m: float
+    limits: VehicleLimits
+    speed_limit: float  #: length-weighted mean of the route's lane speed limits [m/s]
+    time: float
+
+
+class SumoWorld:
+    """One running SUMO case seen from the ego."""
+
+    def __init__(self, settings: Settings) -> None:
+        self.settings = settings
+        self.ego = settings.ego_id
+        self._lanes: dict[str, tuple[float, float]] = {}
+        self._kinds: dict[str, ActorKind] = {}
+        self._route: RouteGeometry | None = None
+        self._state: dict[int, object] = {}
+        self.step_count = 0
+
+    # --- lifecycle -------------------------------------------------------------------------------------------
+    def sumo_args(self, spec: CaseSpec, seed: int) -> list[str]:
+        """Command-line options for one episode of ``spec``."""
+        s = self.settings
+        if spec.path.name.endswith(".sumocfg"):
+            # -n repeats the config's network unless the user overrode it with --net.
+            args = ["-c", str(spec.path), "-n", str(spec.net_file)]
+        else:
+            args = ["-n", str(spec.net_file), "-r", ",".join(str(p) for p in spec.route_files)]
+            if spec.additional_files:
+                args += ["-a", ",".join(str(p) for p in spec.additional_files)]
+        return args + [
+            "--step-length", str(s.step_length),
+            "--collision.check-junctions", "true",
+            "--collision.action", "warn",  # CARLA goes on after a collision, so must SUMO
+            "--seed", str(seed),
+            "--time-to-teleport", str(s.time_to_teleport_s),
+            "--no-step-log", "true",
+            "--no-warnings", "true",
+            "--duration-log.disable", "true",
+            *s.sumo_extra_args,
+        ]
+
+    def start(self, spec: CaseSpec, seed: int) -> None:
+        """Start (or reload) SUMO on ``spec``; raises :class:`CaseError` with SUMO's message on failure."""
+        global _started
+        args = self.sumo_args(spec, seed)
+        try:
+            if _started:
+                libsumo.load(args)
+            else:
+                libsumo.start([sumo_binary(), *args])
+                _started = True
+        except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
+            raise CaseError(f"SUMO could not load {spec.path}: {exc}") from exc
+        self._lanes.clear()
+        self._kinds.clear()
+        self.step_count = 0
+
+    def step(self) -> None:
+        """Advance SUMO by one step; SUMO errors (e.g. an unconnected ego route) become :class:`CaseError`."""
+        try:
+            libsumo.simulationStep()
+        except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
+            raise CaseError(f"SUMO failed: {exc}") from exc
+        self.step_count += 1
+
+    def time(self) -> float:
+        """Current simulation time [s]."""
+        return libsumo.simulation.getTime()
+
+    def wait_for_ego(self) -> None:
+        """Step until SUMO has inserted the ego."""
+        limit = self.settings.scoring.insertion_timeout_s
+        t0 = self.time()
+        while self.ego not in libsumo.simulation.getDepartedIDList():
+            if libsumo.simulation.getMinExpectedNumber() == 0:
+                raise CaseError(f"the simulation ended without inserting '{self.ego}'")
+            if self.time() - t0 > limit:
+                raise CaseError(f"SUMO did not insert '{self.ego}' within {limit:.0f} s of the case start")
+            self.step()
+
+    def take_control(self, native: bool) -> EgoSetup:
+        """Configure the ego for the agent and subscribe to its state.
+
+        ``native`` leaves SUMO's own driver in charge (safety on) and only caps its speed; otherwise every
+        SUMO safety check is turned off and the executor commands the speed.
+        """
+        v = libsumo.vehicle
+        v.setMaxSpeed(self.ego, self.settings.v_max)
+        if not native:
+            v.setSpeedMode(self.ego, UNSAFE_SPEED_MODE)
+            v.setLaneChangeMode(self.ego, EXECUTOR_LANE_CHANGE_MODE)
+        edges = list(v.getRoute(self.ego))
+        lengths = [libsumo.lane.getLength(f"{e}_0") for e in edges]
+        speeds = [libsumo.lane.getMaxSpeed(f"{e}_0") for e in edges]
+        self._route = RouteGeometry(edges, lengths)
+        v.subscribe(self.ego, _EGO_VARS)
+        self._state = v.getSubscriptionResults(self.ego) or self._direct_state()
+        start = self._route.progress(
+            self._state[libsumo.VAR_ROUTE_INDEX], self._state[libsumo.VAR_LANE_ID],
+            self._state[libsumo.VAR_LANEPOSITION],
+        )
+        total = sum(lengths)
+        mean_limit = sum(s * length for s, length in zip(speeds, lengths)) / total if total else 13.89
+        return EgoSetup(
+            route=self._route, start_progress_m=start, time=self.time(), speed_limit=mean_limit,
+            limits=VehicleLimits(accel=v.getAccel(self.ego), decel=v.getEmergencyDecel(self.ego)),
+        )
+
+    def _direct_state(self) -> dict[int, object]:
+        v = libsumo.vehicle
+        return {
+            libsumo.VAR_SPEED: v.getSpeed(self.ego),
+            libsumo.VAR_ACCELERATION: v.getAcceleration(self.ego),
+            libsumo.VAR_POSITION: v.getPosition(self.ego),
+            libsumo.VAR_ANGLE: v.getAngle(self.ego),
+            libsumo.VAR_LANE_ID: v.getLaneID(self.ego),
+            libsumo.VAR_LANE_INDEX: v.getLaneIndex(self.ego),
+            libsumo.VAR_LANEPOSITION: v.getLanePosition(self.ego),
+            libsumo.VAR_ROUTE_INDEX: v.getRouteIndex(self.ego),
+        }
+
+    # --- per-step reading ------------------------------------------------------------------------------------
+    def _lane(self, lane_id: str) -> tuple[float, float]:
+        info = self._lanes.get(lane_id)
+        if info is None:
+            info = (libsumo.lane.getLength(lane_id), libsumo.lane.getMaxSpeed(lane_id))
+            self._lanes[lane_id] = info
+        return info
+
+    def ego_present(self) -> bool:
+        """Refresh the ego's state; False once SUMO no longer has the ego."""
+        state = libsumo.vehicle.getSubscriptionResults(self.ego)
+        if not state:
+            return False
+        self._state = state
+        return True
+
+    def ego_arrived(self) -> bool:
+        """Whether the ego left the simulation by arriving at its destination in the last step."""
+        return self.ego in libsumo.simulation.getArrivedIDList()
+
+    @property
+    def speed(self) -> float:
+        """The ego's speed after the last step [m/s]."""
+        return self._state[libsumo.VAR_SPEED]
+
+    def facts(self) -> StepFacts:
+        """What scoring needs from the last step (call after :meth:`ego_present` returned True)."""
+        st = self._state
+        lane_id: str = st[libsumo.VAR_LANE_ID]
+        pos: float = st[libsumo.VAR_LANEPOSITION]
+        speed: float = st[libsumo.VAR_SPEED]
+        x, y = st[libsumo.VAR_POSITION]
+        approach = None
+        if not lane_id.startswith(":"):
+            length, _ = self._lane(lane_id)
+            remaining = length - pos
+            if remaining <= self.settings.scoring.stop_sign_zone_m + _APPROACH_MARGIN_M + speed * 2.0:
+                links = libsumo.vehicle.getNextLinks(self.ego)
+                if links:
+                    approach = Approach(state=links[0][5], distance=remaining)
+        return StepFacts(
+            time=self.time(), speed=speed, lane_id=lane_id, x=x, y=y,
+            progress_m=self._route.progress(st[libsumo.VAR_ROUTE_INDEX], lane_id, pos),
+            approach=approach, contacts=self._contacts(),
+        )
+
+    def _contacts(self) -> tuple[Contact, ...]:
+        out = []
+        for c in libsumo.simulation.getCollisions():
+            if c.collider == self.ego:
+                other, other_type = c.victim, c.victimType
+            elif c.victim == self.ego:
+                other, other_type = c.collider, c.colliderType
+            else:
+                continue
+            out.append(Contact(other_id=other, kind=self._kind(other), other_type=other_type, sumo_type=c.type))
+        return tuple(out)
+
+    def _kind(self, actor: str) -> ActorKind:
+        kind = self._kinds.get(actor)
+        if kind is None:
+            try:
+                libsumo.person.getTypeID(actor)
+                kind = ActorKind.PEDESTRIAN
+            except libsumo.TraCIException:
+                kind = ActorKind.VEHICLE
+            self._kinds[actor] = kind
+        return kind
+
+    def observe(self, facts: StepFacts, target_speed: float) -> Observation:
+        """The agent's view at a decision step."""
+        st = self._state
+        lane_id = facts.lane_id
+        tls = libsumo.vehicle.getNextTLS(self.ego)
+        light = TrafficLightAhead(tls_id=tls[0][0], distance=tls[0][2], state=tls[0][3]) if tls else None
+        route = self._route
+        return Observation(
+            time=facts.time,
+            step=self.step_count,
+            ego=EgoState(
+                speed=facts.speed, acceleration=st[libsumo.VAR_ACCELERATION], target_speed=target_speed,
+                x=facts.x, y=facts.y, angle=st[libsumo.VAR_ANGLE], lane_id=lane_id,
+                lane_index=st[libsumo.VAR_LANE_INDEX], lane_position=st[libsumo.VAR_LANEPOSITION],
+                speed_limit=self._lane(lane_id)[1], progress_m=facts.progress_m, route_length_m=route.length,
+            ),
+            traffic_light=light,
+        )
+
+    # --- commands --------------------------------------------------------------------------------------------
+    def command_speed(self, speed: float) -> None:
+        """Make the ego drive at ``speed`` during the next step."""
+        libsumo.vehicle.setSpeed(self.ego, speed)
+
+    def route_lane_offset(self) -> int:
+        """Lanes to change (+ left, - right) so that the current lane continues along the route."""
+        lane_id = self._state[libsumo.VAR_LANE_ID]
+        if lane_id.startswith(":"):
+            return 0
+        for best in libsumo.vehicle.getBestLanes(self.ego):
+            if best[0] == lane_id:
+                return int(best[3])
+        return 0
+
+    def change_lane(self, direction: int) -> bool:
+        """Ask for a one-lane change (+1 left, -1 right) if the target lane has room now; returns if asked."""
+        if direction == 0 or not libsumo.vehicle.couldChangeLane(self.ego, direction):
+            return False
+        libsumo.vehicle.changeLaneRelative(self.ego, direction, self.settings.step_length)
+        return True

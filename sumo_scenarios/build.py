@@ -1,0 +1,770 @@
+#!/usr/bin/env python
+"""Rebuild the SUMO benchmark scenarios (towns, route sets, hazards) reproducibly.
+
+Usage::
+
+    .venv/bin/python sumo_scenarios/build.py [--only TOWN] [--skip-hazards] [--jobs N]
+
+Everything is generated from SUMO's own tools (netgenerate / netconvert from plain
+XML written here, randomTrips.py, duarouter) with fixed seeds.  Generated files have
+their "generated on <date> ... <configuration with absolute paths>" comment stripped,
+so two runs produce byte-identical output.
+
+Route selection (see README.md) is a generic, seeded procedure: candidate ego routes
+are sampled from random edge pairs, each candidate is simulated twice with libsumo
+(SUMO's own safe driver = "expert", and the naive "always-ac" driver), and only
+routes on which the expert is clean *and* had to slow down for something are kept,
+preferring routes on which always-ac commits infractions.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import multiprocessing as mp
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import sumo
+
+HERE = Path(__file__).resolve().parent
+TOWNS_DIR = HERE / "towns"
+HAZARDS_DIR = HERE / "hazards"
+SUMO_HOME = Path(sumo.SUMO_HOME)
+BIN = SUMO_HOME / "bin"
+RANDOM_TRIPS = SUMO_HOME / "tools" / "randomTrips.py"
+
+SPEED = 13.89          # road speed limit in all towns (50 km/h)
+EGO_VMAX = 8.3         # ego capped by its vType
+EGO_ACCEL = 2.6
+DT = 0.1
+DEMAND_END = 1800      # background demand horizon (s); long episodes fit inside
+
+# Options every scenario runs with (also written into each .sumocfg so that a plain
+# `sumo -c` reproduces the benchmark conditions).
+SIM_OPTIONS = {
+    "step-length": "0.1",
+    "collision.check-junctions": "true",
+    "collision.action": "warn",
+    "time-to-teleport": "300",
+}
+
+EGO_VTYPE = ('<vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" '
+             'emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>')
+
+
+# --------------------------------------------------------------------------- helpers
+def run(cmd, cwd=None):
+    """Run a SUMO tool; fail loudly (the build must not silently produce half a town)."""
+    cmd = [str(c) for c in cmd]
+    res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    if res.returncode != 0:
+        sys.stderr.write(res.stdout + res.stderr)
+        raise RuntimeError("command failed: " + " ".join(cmd))
+    return res
+
+
+def strip_header(path: Path):
+    """Remove XML comments (SUMO writes date, version and absolute paths there)."""
+    text = path.read_text()
+    text = re.sub(r"<!--.*?-->\s*", "", text, flags=re.S)
+    path.write_text(text)
+
+
+def write(path: Path, text: str):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+
+
+def netconvert_plain(out_dir: Path, nodes, edges, extra=(), connections=None):
+    """Write plain nodes/edges XML and turn them into net.net.xml with netconvert.
+
+    nodes: list of (id, x, y, type); edges: list of dicts of edge attributes.
+    """
+    nod = ["<nodes>"] + [f'  <node id="{n}" x="{x}" y="{y}" type="{t}"/>' for n, x, y, t in nodes] + ["</nodes>"]
+    edg = ["<edges>"]
+    for e in edges:
+        attrs = " ".join(f'{k}="{v}"' for k, v in e.items())
+        edg.append(f"  <edge {attrs}/>")
+    edg.append("</edges>")
+    tmp = Path(tempfile.mkdtemp())
+    write(tmp / "n.nod.xml", "\n".join(nod) + "\n")
+    write(tmp / "e.edg.xml", "\n".join(edg) + "\n")
+    cmd = [BIN / "netconvert", "-n", tmp / "n.nod.xml", "-e", tmp / "e.edg.xml",
+           "-o", out_dir / "net.net.xml", "--no-turnarounds", "true", "--seed", "1"]
+    if connections:
+        write(tmp / "c.con.xml", connections)
+        cmd += ["-x", tmp / "c.con.xml"]
+    run(cmd + list(extra))
+    shutil.rmtree(tmp)
+    strip_header(out_dir / "net.net.xml")
+
+
+def netgenerate(out_dir: Path, args):
+    run([BIN / "netgenerate", *args, "-o", out_dir / "net.net.xml", "--default.speed", SPEED,
+         "--no-turnarounds", "true", *([] if "--seed" in args else ["--seed", 1])])
+    strip_header(out_dir / "net.net.xml")
+
+
+def sumocfg_xml(net: str, routes: list[str], additional: list[str] = (), begin=0) -> str:
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<configuration>", "  <input>",
+             f'    <net-file value="{net}"/>', f'    <route-files value="{",".join(routes)}"/>']
+    if additional:
+        lines.append(f'    <additional-files value="{",".join(additional)}"/>')
+    lines += ["  </input>", "  <time>", f'    <begin value="{begin}"/>',
+              f'    <step-length value="{SIM_OPTIONS["step-length"]}"/>', "  </time>",
+              "  <processing>",
+              f'    <collision.check-junctions value="{SIM_OPTIONS["collision.check-junctions"]}"/>',
+              f'    <collision.action value="{SIM_OPTIONS["collision.action"]}"/>',
+              f'    <time-to-teleport value="{SIM_OPTIONS["time-to-teleport"]}"/>',
+              "  </processing>", "  <report>", '    <no-step-log value="true"/>', "  </report>",
+              "</configuration>", ""]
+    return "\n".join(lines)
+
+
+def ego_route_xml(edges: list[str], depart: float) -> str:
+    return ("<routes>\n  " + EGO_VTYPE + "\n"
+            f'  <vehicle id="ego" type="ego_type" depart="{depart:.1f}" departLane="best" departSpeed="0">\n'
+            f'    <route edges="{" ".join(edges)}"/>\n  </vehicle>\n</routes>\n')
+
+
+# --------------------------------------------------------------------------- demand
+def random_trips(net: Path, out: Path, seed: int, period: float, prefix: str, extra=()):
+    """randomTrips.py + duarouter (-r) for one traffic class; returns the route file."""
+    trips = out.with_suffix(".trips.xml")
+    run([sys.executable, RANDOM_TRIPS, "-n", net, "-o", trips, "-r", out, "--seed", seed,
+         "-b", 0, "-e", DEMAND_END, "-p", period, "--prefix", prefix, "--validate", *extra])
+    trips.unlink(missing_ok=True)
+    for p in out.parent.glob(out.stem.split(".")[0] + "*.alt.xml"):
+        p.unlink()
+    strip_header(out)
+    return out
+
+
+def build_demand(town_dir: Path, classes: list[dict], seed: int):
+    """Generate one route file per class and merge them into background.rou.xml.
+
+    classes: dicts with prefix, period, extra (randomTrips args).  vTypes are collected
+    once, vehicles/persons sorted by depart (SUMO requires sorted route files).
+    """
+    net = town_dir / "net.net.xml"
+    tmp = Path(tempfile.mkdtemp())
+    vtypes, items = {}, []
+    for i, c in enumerate(classes):
+        f = random_trips(net, tmp / f"{c['prefix']}.rou.xml", seed + i, c["period"], c["prefix"], c.get("extra", ()))
+        root = ET.parse(f).getroot()
+        for el in root:
+            if el.tag == "vType":
+                for k, v in c.get("vtype_attrs", {}).items():
+                    el.set(k, v)
+                vtypes.setdefault(el.get("id"), el)
+            elif el.tag in ("vehicle", "person", "trip"):
+                for k, v in c.get("veh_attrs", {}).items():
+                    el.set(k, v)
+                items.append((float(el.get("depart")), i, len(items), el))
+    items.sort(key=lambda t: t[:3])
+    root = ET.Element("routes")
+    for v in vtypes.values():
+        root.append(v)
+    for *_, el in items:
+        root.append(el)
+    ET.indent(root, space="    ")
+    ET.ElementTree(root).write(town_dir / "background.rou.xml", encoding="UTF-8", xml_declaration=True)
+    shutil.rmtree(tmp)
+    n_veh = sum(1 for *_, e in items if e.tag != "person")
+    n_per = sum(1 for *_, e in items if e.tag == "person")
+    return n_veh, n_per
+
+
+VEH_ATTRS = {"departLane": "best", "departSpeed": "max"}
+
+
+def vehicle_mix(base_period: float, bikes=False, bike_period=None):
+    """Background classes: passenger cars plus a few bus/truck/motorcycle (and bicycles)."""
+    common = ["--fringe-factor", "5", "--min-distance", "300"]
+    mix = [
+        dict(prefix="car", period=base_period, extra=common + ["--trip-attributes", 'type="car"',
+             "--additional-file", "__car__"], veh_attrs=VEH_ATTRS),
+        dict(prefix="bus", period=base_period * 25, extra=common + ["--vehicle-class", "bus"], veh_attrs=VEH_ATTRS),
+        dict(prefix="truck", period=base_period * 15, extra=common + ["--vehicle-class", "truck"], veh_attrs=VEH_ATTRS),
+        dict(prefix="moto", period=base_period * 15, extra=common + ["--vehicle-class", "motorcycle"], veh_attrs=VEH_ATTRS),
+    ]
+    if bikes:
+        mix.append(dict(prefix="bike", period=bike_period or base_period * 4,
+                        extra=["--vehicle-class", "bicycle", "--max-distance", "1200", "--min-distance", "150"],
+                        veh_attrs={"departLane": "best", "departSpeed": "max"}))
+    return mix
+
+
+def fix_car_type(classes, town_dir):
+    """randomTrips needs the 'car' vType as additional file for routing; create it."""
+    f = town_dir / "_car_type.add.xml"
+    write(f, '<additional>\n  <vType id="car" vClass="passenger"/>\n</additional>\n')
+    for c in classes:
+        c["extra"] = [str(f) if a == "__car__" else a for a in c.get("extra", ())]
+        if c["prefix"] == "car":
+            c["_car_file"] = f
+    return f
+
+
+# --------------------------------------------------------------------------- towns
+def net_grid_signals(d: Path, k):
+    # CARLA-Town05-like test town: 5x5 grid, 180 m blocks, signals at every crossing.
+    netgenerate(d, ["--grid", "--grid.number", 5, "--grid.length", 180, "--grid.attach-length", 120,
+                    "--default.lanenumber", k["lanes"], "--default-junction-type", "traffic_light",
+                    "--tls.green.time", k["green"], "--tls.default-type", "static"])
+
+
+def net_random_urban(d: Path, k):
+    # Irregular street pattern; tls.guess puts lights on the bigger junctions only,
+    # the rest are right-before-left / priority junctions.
+    netgenerate(d, ["--rand", "--rand.iterations", 120, "--rand.min-distance", 110,
+                    "--rand.max-distance", 220, "--rand.min-angle", 60, "--rand.grid",
+                    "--rand.connectivity", 0.9, "--random", "false", "--seed", 11,
+                    "--tls.guess", "true", "--tls.guess.threshold", 45, "--tls.green.time", k["green"],
+                    "--fringe.guess", "true"])
+
+
+def net_arterial_stop(d: Path, k):
+    # 1.6 km arterial (2 lanes per direction, priority road) with side streets every
+    # 200 m.  Arterial junctions are priority_stop (stop signs for the side streets),
+    # the parallel back streets have allway_stop junctions; one signalised crossing
+    # in the middle.
+    xs = list(range(0, 1601, 200))
+    nodes, edges = [], []
+    nodes += [("aW", -150, 0, "priority"), ("aE", 1750, 0, "priority")]
+    for i, x in enumerate(xs):
+        t = "traffic_light" if x == 800 else "priority_stop"
+        nodes.append((f"a{i}", x, 0, t))
+        nodes.append((f"n{i}", x, 200, "allway_stop" if 0 < i < len(xs) - 1 else "priority"))
+        nodes.append((f"s{i}", x, -200, "allway_stop" if i % 2 == 0 and 0 < i < len(xs) - 1 else "priority"))
+    for i in range(len(xs)):
+        nodes.append((f"nn{i}", xs[i], 320, "priority")) if i % 2 == 1 else None
+        nodes.append((f"ss{i}", xs[i], -320, "priority")) if i % 2 == 0 else None
+
+    def both(a, b, lanes, prio):
+        edges.append(dict(id=f"{a}_{b}", **{"from": a}, to=b, numLanes=lanes, speed=SPEED, priority=prio))
+        edges.append(dict(id=f"{b}_{a}", **{"from": b}, to=a, numLanes=lanes, speed=SPEED, priority=prio))
+
+    chain = ["aW"] + [f"a{i}" for i in range(len(xs))] + ["aE"]
+    for a, b in zip(chain, chain[1:]):
+        both(a, b, 2, 10)
+    for i in range(len(xs)):
+        both(f"a{i}", f"n{i}", 1, 2)
+        both(f"a{i}", f"s{i}", 1, 2)
+        if i % 2 == 1:
+            both(f"n{i}", f"nn{i}", 1, 1)
+        else:
+            both(f"s{i}", f"ss{i}", 1, 1)
+    for i in range(len(xs) - 1):
+        both(f"n{i}", f"n{i + 1}", 1, 2)
+        both(f"s{i}", f"s{i + 1}", 1, 2)
+    netconvert_plain(d, nodes, edges, extra=["--tls.green.time", k["green"], "--tls.default-type", "static"])
+
+
+def net_multilane_merge(d: Path, k):
+    # Two-direction multi-lane corridor (2-3 lanes) with on-ramps (lane gains), lane
+    # drops (3 -> 2) and signalised crossings with 2-lane cross streets.
+    nodes, edges = [], []
+    X = [0, 300, 450, 700, 1000, 1150, 1400, 1700]
+    for i, x in enumerate(X):
+        t = "traffic_light" if x in (700, 1400) else "priority"
+        nodes.append((f"m{i}", x, 0, t))
+    # cross streets at the two signals, on-ramps / off-ramps around
+    for x, tag in ((700, "A"), (1400, "B")):
+        nodes += [(f"c{tag}N", x, 250, "priority"), (f"c{tag}S", x, -250, "priority")]
+    nodes += [("r1", 150, -160, "priority"), ("r2", 900, 160, "priority"),
+              ("r3", 1000, -160, "priority"), ("r4", 1550, 160, "priority")]
+
+    def e(a, b, lanes, prio=5):
+        edges.append(dict(id=f"{a}_{b}", **{"from": a}, to=b, numLanes=lanes, speed=SPEED, priority=prio))
+
+    # eastbound lanes: 2 | ramp r1 joins -> 3 | drop -> 2 | signal | 3 (ramp r3 joins) | drop 2 | signal | 2
+    east = [2, 3, 2, 2, 3, 2, 2]
+    west = [2, 2, 3, 2, 2, 3, 2]   # westbound (indexed by the same segment), ramp r2/r4 joins
+    for i in range(len(X) - 1):
+        e(f"m{i}", f"m{i + 1}", east[i], 6)
+        e(f"m{i + 1}", f"m{i}", west[i], 6)
+    # ramps: 1 lane, lower priority, merging onto the corridor
+    e("r1", "m1", 1, 2); e("m1", "r1", 1, 2)
+    e("r3", "m4", 1, 2); e("m4", "r3", 1, 2)
+    e("r2", "m4", 1, 2); e("m4", "r2", 1, 2)
+    e("r4", "m6", 1, 2); e("m6", "r4", 1, 2)
+    for x, tag, mi in ((700, "A", 3), (1400, "B", 6)):
+        for end in ("N", "S"):
+            e(f"c{tag}{end}", f"m{mi}", 2, 4)
+            e(f"m{mi}", f"c{tag}{end}", 2, 4)
+    netconvert_plain(d, nodes, edges, extra=["--tls.green.time", k["green"], "--tls.default-type", "static"])
+
+
+def net_ped_crossings(d: Path, k):
+    # Downtown grid with sidewalks and zebra/signalised crossings at every junction.
+    netgenerate(d, ["--grid", "--grid.number", 4, "--grid.length", 170, "--grid.attach-length", 100,
+                    "--sidewalks.guess", "true", "--crossings.guess", "true",
+                    "--default-junction-type", "traffic_light", "--tls.green.time", k["green"], "--tls.default-type", "static"])
+
+
+# Generic knobs per town (density, signal timing, warm-up).  These are the only tuning
+# parameters of the route selection; none of them is per route.
+TOWNS = {
+    "grid_signals": dict(
+        kind="urban grid, signals", role="test", net=net_grid_signals, lanes=1, green=25,
+        period=0.6, persons=None, bikes=False, n_short=30, n_long=6, n_cand=90,
+        description="5x5 grid of 180 m blocks, one lane per direction, traffic lights at all "
+                    "inner junctions, dense traffic with buses/trucks/motorcycles (test town)."),
+    "random_urban": dict(
+        kind="irregular urban", role="train", net=net_random_urban, green=25,
+        period=1.0, persons=None, bikes=False, n_short=15, n_long=5, n_cand=60,
+        description="netgenerate --rand irregular street network, traffic lights on the main "
+                    "junctions (tls.guess), priority/right-before-left elsewhere."),
+    "arterial_stop": dict(
+        kind="arterial with stop signs", role="train", net=net_arterial_stop, green=25,
+        period=1.0, persons=None, bikes=False, n_short=15, n_long=5, n_cand=60,
+        description="1.9 km 2+2-lane arterial with side streets every 200 m controlled by stop signs "
+                    "(priority_stop), all-way stops on the back streets, one signalised crossing."),
+    "multilane_merge": dict(
+        kind="multilane with merges", role="train", net=net_multilane_merge, green=25,
+        period=0.8, persons=None, bikes=False, n_short=15, n_long=5, n_cand=60,
+        description="2-3 lane corridor with on-ramps, lane drops (3->2) and two signalised "
+                    "crossings with 2-lane cross streets."),
+    "ped_crossings": dict(
+        kind="urban, sidewalks+crossings", role="train", net=net_ped_crossings, green=25,
+        period=1.4, persons=1.0, bikes=True, n_short=15, n_long=5, n_cand=60,
+        description="4x4 downtown grid with sidewalks and crossings at every junction, traffic lights, "
+                    "heavy pedestrian demand and cyclists."),
+}
+SEED = 42
+WARMUP = (90.0, 150.0)  # ego departs uniformly in this window (seeded) so it meets all phases
+
+
+def build_town(name: str, jobs: int):
+    k = TOWNS[name]
+    d = TOWNS_DIR / name
+    if d.exists():
+        shutil.rmtree(d)
+    d.mkdir(parents=True)
+    t0 = time.time()
+    k["net"](d, k)
+    classes = vehicle_mix(k["period"], bikes=k["bikes"])
+    car_file = fix_car_type(classes, d)
+    if k["persons"]:
+        classes.append(dict(prefix="ped", period=k["persons"],
+                            extra=["--pedestrians", "--max-distance", "1000", "--min-distance", "100"]))
+    n_veh, n_per = build_demand(d, classes, SEED)
+    car_file.unlink()
+    write(d / "town.json", json.dumps({"name": name, "kind": k["kind"], "role": k["role"],
+                                      "description": k["description"]}, indent=2) + "\n")
+    stats = select_routes(name, d, k, jobs)
+    stats.update(n_vehicles=n_veh, n_persons=n_per, build_s=round(time.time() - t0, 1))
+    return stats
+
+
+# --------------------------------------------------------------------------- route candidates
+def controlled(net, e1, e2):
+    """True if the connection e1 -> e2 is signalised or a stop sign for e1."""
+    for c in e1.getConnections(e2):
+        if c.getTLSID() or c.getState() in ("s", "w"):
+            return True
+    return False
+
+
+def candidate_routes(net, rng, lo, hi, need_control, n, max_tries=20000):
+    edges = [e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 30]
+    seen, out = set(), []
+    for _ in range(max_tries):
+        if len(out) >= n:
+            break
+        a, b = rng.choice(edges), rng.choice(edges)
+        if a == b:
+            continue
+        path, _ = net.getShortestPath(a, b, vClass="passenger")
+        if not path:
+            continue
+        ids = tuple(e.getID() for e in path)
+        length = sum(e.getLength() for e in path)
+        if not (lo <= length <= hi) or ids in seen:
+            continue
+        if need_control and not any(controlled(net, x, y) for x, y in zip(path, path[1:])):
+            continue
+        seen.add(ids)
+        out.append((list(ids), length))
+    return out
+
+
+# --------------------------------------------------------------------------- episode simulation
+_started = False
+
+
+def _sumo_args(cfg: Path):
+    return ["-c", str(cfg), "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true"]
+
+
+def simulate(task):
+    """Run one episode of `driver` ('expert' or 'always_ac') on the given sumocfg.
+
+    Returns a dict with completion, infractions and the slow-down flag.  One libsumo
+    simulation per worker process; libsumo.load restarts it between episodes.
+    """
+    global _started
+    import libsumo as ls
+    cfg, driver, route_len = task["cfg"], task["driver"], task["length"]
+    args = _sumo_args(Path(cfg))
+    if _started:
+        ls.load(args)
+    else:
+        ls.start(["sumo"] + args)
+        _started = True
+    timeout = 300.0 + route_len / (0.1 * SPEED)
+    res = dict(completed=False, ped=0, veh=0, red=0, stop=0, slowed=False, rc=0.0, teleported=False,
+               blocked=False, time=0.0)
+    t_dep = None
+    last_hit = {}
+    prev_lane, prev_tls, prev_link = None, None, None
+    stop_min_v = 1e9
+    vmax_seen, still_since, dist = 0.0, None, 0.0
+    while True:
+        ls.simulationStep()
+        t = ls.simulation.getTime()
+        if t_dep is None:
+            if "ego" in ls.simulation.getDepartedIDList():
+                t_dep = t
+                if driver == "always_ac":
+                    ls.vehicle.setSpeedMode("ego", 32)
+                    ls.vehicle.setLaneChangeMode("ego", 0)
+            elif t > 900:
+                res["blocked"] = True  # could not even be inserted
+                break
+            continue
+        if "ego" in ls.simulation.getArrivedIDList():
+            res["completed"] = "ego" not in ls.simulation.getStartingTeleportIDList()
+            dist = route_len
+            break
+        if "ego" in ls.simulation.getStartingTeleportIDList():
+            res["teleported"] = True
+        if "ego" not in ls.vehicle.getIDList():
+            break
+        v = ls.vehicle.getSpeed("ego")
+        dist = ls.vehicle.getDistance("ego")
+        lane = ls.vehicle.getLaneID("ego")
+        # --- collisions involving the ego, one per other actor per 5 s, none while ego stands
+        persons = None
+        for c in ls.simulation.getCollisions():
+            if "ego" not in (c.collider, c.victim):
+                continue
+            other = c.victim if c.collider == "ego" else c.collider
+            if v < 0.1 or t - last_hit.get(other, -1e9) < 5.0:
+                continue
+            last_hit[other] = t
+            if persons is None:
+                persons = set(ls.person.getIDList())
+            if other in persons or c.victimType == "DEFAULT_PEDTYPE" or c.colliderType == "DEFAULT_PEDTYPE":
+                res["ped"] += 1
+            else:
+                res["veh"] += 1
+        # --- red light / stop sign when leaving a normal lane into the junction
+        if prev_lane and not prev_lane.startswith(":") and lane.startswith(":"):
+            if prev_tls and prev_tls[3] in "rR":
+                res["red"] += 1
+            if prev_link in ("s", "w") and stop_min_v > 0.1:
+                res["stop"] += 1
+        if not lane.startswith(":"):
+            if lane != prev_lane:
+                stop_min_v = 1e9
+            tl = ls.vehicle.getNextTLS("ego")
+            rem = ls.lane.getLength(lane) - ls.vehicle.getLanePosition("ego")
+            prev_tls = tl[0] if tl and tl[0][2] <= rem + 0.5 else None
+            links = ls.vehicle.getNextLinks("ego")
+            prev_link = links[0][5] if links else None
+            if rem <= 4.0:
+                stop_min_v = min(stop_min_v, v)
+        prev_lane = lane
+        # --- slow-down flag: below 1 m/s after having exceeded 5 m/s
+        vmax_seen = max(vmax_seen, v)
+        if vmax_seen > 5.0 and v < 1.0:
+            res["slowed"] = True
+        # --- blocked / timeout
+        if v < 0.1:
+            still_since = t if still_since is None else still_since
+            if t - still_since >= 180:
+                res["blocked"] = True
+                break
+        else:
+            still_since = None
+        if t - t_dep > timeout:
+            break
+        # --- the naive driver: full throttle, follow the route's lanes
+        if driver == "always_ac":
+            ls.vehicle.setSpeed("ego", min(v + EGO_ACCEL * DT, EGO_VMAX))
+            if not lane.startswith(":"):
+                for bl in ls.vehicle.getBestLanes("ego"):
+                    if bl[0] == lane:
+                        if bl[3] != 0:  # offset to the best lane (sign = direction)
+                            ls.vehicle.changeLaneRelative("ego", int(math.copysign(1, bl[3])), 1.0)
+                        break
+    res["time"] = round((t - t_dep) if t_dep else 0.0, 1)
+    res["rc"] = 100.0 if res["completed"] else min(100.0, 100.0 * dist / max(route_len, 1.0))
+    res["is"] = (0.5 ** res["ped"]) * (0.6 ** res["veh"]) * (0.7 ** res["red"]) * (0.8 ** res["stop"])
+    res["ds"] = res["rc"] * res["is"]
+    res["clean"] = (res["completed"] and res["ped"] + res["veh"] + res["red"] + res["stop"] == 0
+                    and not res["teleported"])
+    res["id"] = task["id"]
+    res["driver"] = driver
+    return res
+
+
+def run_pool(tasks, jobs):
+    if jobs <= 1:
+        return [simulate(t) for t in tasks]
+    ctx = mp.get_context("spawn")
+    with ctx.Pool(jobs, maxtasksperchild=40) as pool:
+        return pool.map(simulate, tasks, chunksize=1)
+
+
+# --------------------------------------------------------------------------- selection
+def select_routes(name: str, d: Path, k: dict, jobs: int):
+    import sumolib
+    net = sumolib.net.readNet(str(d / "net.net.xml"))
+    rng = random.Random(f"{SEED}-{name}")
+    work = d / "_cand"
+    work.mkdir()
+    shorts = candidate_routes(net, rng, 70, 300, True, k["n_cand"])
+    longs = candidate_routes(net, rng, 1000, 2500, True, k["n_long"] * 3)
+    cands = [("short", i, e, L) for i, (e, L) in enumerate(shorts)] + \
+            [("long", i, e, L) for i, (e, L) in enumerate(longs)]
+    tasks, meta = [], {}
+    for kind, i, edges, L in cands:
+        cid = f"{kind}{i:03d}"
+        dep = round(rng.uniform(*WARMUP), 1)
+        write(work / f"{cid}.ego.rou.xml", ego_route_xml(edges, dep))
+        write(work / f"{cid}.sumocfg", sumocfg_xml("../net.net.xml", ["../background.rou.xml", f"{cid}.ego.rou.xml"]))
+        meta[cid] = dict(kind=kind, edges=edges, length=L, depart=dep)
+        for drv in ("expert", "always_ac"):
+            tasks.append(dict(cfg=str(work / f"{cid}.sumocfg"), driver=drv, length=L, id=cid))
+    results = run_pool(tasks, jobs)
+    by = {}
+    for r in results:
+        by.setdefault(r["id"], {})[r["driver"]] = r
+    # Selection rule: expert clean and (short routes) forced to slow down; prefer
+    # routes where always-ac commits an infraction (seeded-random order within groups).
+    chosen = {"short": [], "long": []}
+    for kind, need in (("short", k["n_short"]), ("long", k["n_long"])):
+        ids = [c for c in meta if meta[c]["kind"] == kind]
+        ok = [c for c in ids if by[c]["expert"]["clean"] and (by[c]["expert"]["slowed"] or kind == "long")]
+        rng.shuffle(ok)
+        ok.sort(key=lambda c: 0 if (by[c]["always_ac"]["is"] < 1.0) else 1)  # stable: keeps shuffle inside groups
+        chosen[kind] = ok[:need]
+    summary = {}
+    for kind in ("short", "long"):
+        kd = d / kind
+        kd.mkdir()
+        rows = []
+        for n, cid in enumerate(chosen[kind]):
+            m = meta[cid]
+            write(kd / f"{n:02d}.ego.rou.xml", ego_route_xml(m["edges"], m["depart"]))
+            write(kd / f"{n:02d}.sumocfg", sumocfg_xml("../net.net.xml", ["../background.rou.xml", f"{n:02d}.ego.rou.xml"]))
+            e, a = by[cid]["expert"], by[cid]["always_ac"]
+            rows.append(dict(route=f"{kind}/{n:02d}", length=round(m["length"], 1), depart=m["depart"],
+                             expert_ds=round(e["ds"], 1), aa_ds=round(a["ds"], 1),
+                             aa_veh=a["veh"], aa_ped=a["ped"], aa_red=a["red"], aa_stop=a["stop"]))
+        summary[kind] = rows
+        n_ok = sum(1 for c in meta if meta[c]["kind"] == kind and by[c]["expert"]["clean"])
+        summary[kind + "_candidates"] = dict(total=sum(1 for c in meta if meta[c]["kind"] == kind),
+                                             expert_clean=n_ok)
+    shutil.rmtree(work)
+    write(d / "selection.json", json.dumps(summary, indent=1) + "\n")
+    return summary
+
+
+# --------------------------------------------------------------------------- hazards
+def hazard_straight(d: Path, lanes_a: int, lanes_b: int = None, length_a=400, length_b=300, sidewalks=False,
+                    crossing=False):
+    """Straight road W -> M -> E (optionally a lane drop at M, a zebra crossing at M)."""
+    lanes_b = lanes_b or lanes_a
+    nodes = [("W", 0, 0, "priority"), ("M", length_a, 0, "priority"), ("E", length_a + length_b, 0, "priority")]
+    sw = {"sidewalkWidth": "2.0"} if sidewalks else {}
+    edges = [dict(id="WM", **{"from": "W"}, to="M", numLanes=lanes_a, speed=SPEED, **sw),
+             dict(id="ME", **{"from": "M"}, to="E", numLanes=lanes_b, speed=SPEED, **sw)]
+    con = None
+    if crossing:
+        edges += [dict(id="MW", **{"from": "M"}, to="W", numLanes=lanes_a, speed=SPEED, **sw),
+                  dict(id="EM", **{"from": "E"}, to="M", numLanes=lanes_b, speed=SPEED, **sw)]
+        con = '<connections>\n  <crossing node="M" edges="ME EM" priority="true"/>\n</connections>\n'
+    netconvert_plain(d, nodes, edges, connections=con,
+                     extra=["--walkingareas", "true"] if crossing else [])
+
+
+def hazard_cross(d: Path, node_type: str, major_ns=False):
+    """4-arm crossing C with 250 m arms; ego drives W -> E."""
+    L = 250
+    nodes = [("C", 0, 0, node_type), ("W", -L, 0, "priority"), ("E", L, 0, "priority"),
+             ("N", 0, L, "priority"), ("S", 0, -L, "priority")]
+    edges = []
+    for a in "WENS":
+        prio = 5 if (a in "NS") == major_ns else 2 if major_ns else 3
+        edges.append(dict(id=f"{a}C", **{"from": a}, to="C", numLanes=1, speed=SPEED, priority=prio))
+        edges.append(dict(id=f"C{a}", **{"from": "C"}, to=a, numLanes=1, speed=SPEED, priority=prio))
+    netconvert_plain(d, nodes, edges)
+
+
+def tls_program(d: Path, phases):
+    """tlLogic for node C: phases = [(duration, which_green) ...] where which_green in
+    'EW','EWy','NS','NSy','r'.  State strings are derived from the link indices in the net."""
+    root = ET.parse(d / "net.net.xml").getroot()
+    idx = {}
+    for c in root.iter("connection"):
+        if c.get("tl") == "C":
+            idx[int(c.get("linkIndex"))] = c.get("from")
+    n = max(idx) + 1
+
+    def state(which):
+        s = []
+        for i in range(n):
+            ew = idx[i] in ("WC", "EC")
+            if which == "r":
+                s.append("r")
+            elif which.startswith("EW"):
+                s.append(("y" if which.endswith("y") else "G") if ew else "r")
+            else:
+                s.append(("y" if which.endswith("y") else "G") if not ew else "r")
+        return "".join(s)
+    ph = "\n".join(f'    <phase duration="{du}" state="{state(w)}"/>' for du, w in phases)
+    write(d / "tls.add.xml", f'<additional>\n  <tlLogic id="C" type="static" programID="hazard" offset="0">\n{ph}\n'
+                             f'  </tlLogic>\n</additional>\n')
+
+
+def build_hazards():
+    if HAZARDS_DIR.exists():
+        shutil.rmtree(HAZARDS_DIR)
+    cross_flows = ('  <flow id="cross_ns" begin="0" end="600" period="4" departLane="best" departSpeed="max">\n'
+                   '    <route edges="NC CS"/>\n  </flow>\n'
+                   '  <flow id="cross_sn" begin="2" end="600" period="4" departLane="best" departSpeed="max">\n'
+                   '    <route edges="SC CN"/>\n  </flow>\n')
+
+    def finish(name, traffic, ego_edges, ego_depart=1.0, additional=(), ego_lane="best"):
+        d = HAZARDS_DIR / name
+        ego = EGO_VTYPE
+        body = ("<routes>\n  " + ego + "\n" + traffic +
+                f'  <vehicle id="ego" type="ego_type" depart="{ego_depart}" departLane="{ego_lane}" departSpeed="0">\n'
+                f'    <route edges="{ego_edges}"/>\n  </vehicle>\n</routes>\n')
+        # SUMO needs routes sorted by depart: ego goes last only if it departs last;
+        # keep everything in one file and let SUMO sort via the explicit ordering below.
+        write(d / f"{name}.rou.xml", body)
+        write(d / f"{name}.sumocfg", sumocfg_xml("net.net.xml", [f"{name}.rou.xml"], list(additional)))
+
+    # leader_brake: leader 20 m ahead, same lane, brakes at 8 m/s^2 for a 4 s stop.
+    d = HAZARDS_DIR / "leader_brake"; d.mkdir(parents=True)
+    hazard_straight(d, 1, length_a=500, length_b=200)
+    finish("leader_brake",
+           '  <vType id="leader_t" vClass="passenger" accel="2.6" decel="8" emergencyDecel="9" maxSpeed="8.3" sigma="0"/>\n'
+           '  <vehicle id="leader" type="leader_t" depart="1" departPos="25" departSpeed="0">\n'
+           '    <route edges="WM ME"/>\n    <stop lane="WM_0" endPos="260" duration="4"/>\n  </vehicle>\n',
+           "WM ME", ego_depart=1.0)
+    # cut_in: 2 -> 1 lane drop; a faster car in the left lane merges right in front of the ego.
+    d = HAZARDS_DIR / "cut_in"; d.mkdir(parents=True)
+    hazard_straight(d, 2, 1, length_a=300, length_b=300)
+    finish("cut_in",
+           '  <vType id="cutter_t" vClass="passenger" accel="3.0" decel="4.5" maxSpeed="10" sigma="0" '
+           'lcAssertive="5" lcCooperative="0" lcSpeedGain="0"/>\n'
+           '  <vehicle id="cutter" type="cutter_t" depart="1" departLane="1" departPos="5" departSpeed="0">\n'
+           '    <route edges="WM ME"/>\n    <stop lane="ME_0" endPos="60" duration="2"/>\n  </vehicle>\n',
+           "WM ME", ego_depart=1.0, ego_lane="0")
+    # ped_crossing: zebra crossing at M; a pedestrian steps onto it while the ego approaches.
+    d = HAZARDS_DIR / "ped_crossing"; d.mkdir(parents=True)
+    hazard_straight(d, 1, length_a=250, length_b=200, sidewalks=True, crossing=True)
+    finish("ped_crossing",
+           '  <person id="ped" depart="18" departPos="245">\n    <walk from="WM" to="MW" arrivalPos="240"/>\n  </person>\n'
+           '  <person id="ped2" depart="21" departPos="5">\n    <walk from="EM" to="ME" arrivalPos="10"/>\n  </person>\n',
+           "WM ME", ego_depart=1.0)
+    # cyclist_right: slow cyclist (4 m/s) ahead in the ego's (single) lane.
+    d = HAZARDS_DIR / "cyclist_right"; d.mkdir(parents=True)
+    hazard_straight(d, 1, length_a=400, length_b=300)
+    finish("cyclist_right",
+           '  <vType id="bike_t" vClass="bicycle" maxSpeed="4.0" sigma="0" length="1.6" width="0.65"/>\n'
+           '  <vehicle id="cyclist" type="bike_t" depart="0" departPos="60" departSpeed="max">\n'
+           '    <route edges="WM ME"/>\n  </vehicle>\n',
+           "WM ME", ego_depart=1.0)
+    # red_light_cross: ego's approach is red until t=50 s, cross traffic flows N-S meanwhile.
+    d = HAZARDS_DIR / "red_light_cross"; d.mkdir(parents=True)
+    hazard_cross(d, "traffic_light")
+    tls_program(d, [(50, "NS"), (3, "NSy"), (2, "r"), (25, "EW"), (3, "EWy"), (2, "r")])
+    finish("red_light_cross", cross_flows, "WC CE", ego_depart=5.0, additional=["tls.add.xml"])
+    # stop_sign_cross: W-E is the minor road of a priority_stop junction, N-S traffic every 4 s.
+    d = HAZARDS_DIR / "stop_sign_cross"; d.mkdir(parents=True)
+    hazard_cross(d, "priority_stop", major_ns=True)
+    finish("stop_sign_cross", cross_flows, "WC CE", ego_depart=5.0)
+    # yellow_dilemma: EW green until t=28 s (ego ~40 m before the line at 8.3 m/s), 3 s yellow.
+    d = HAZARDS_DIR / "yellow_dilemma"; d.mkdir(parents=True)
+    hazard_cross(d, "traffic_light")
+    tls_program(d, [(28, "EW"), (3, "EWy"), (2, "r"), (30, "NS"), (3, "NSy"), (2, "r")])
+    finish("yellow_dilemma", cross_flows.replace('begin="0"', 'begin="30"').replace('begin="2"', 'begin="32"'),
+           "WC CE", ego_depart=0.0, additional=["tls.add.xml"])
+    fix_route_order()
+
+
+def fix_route_order():
+    """SUMO warns on unsorted departures; sort the hazard route files by depart/begin."""
+    for f in HAZARDS_DIR.glob("*/*.rou.xml"):
+        root = ET.parse(f).getroot()
+        vt = [e for e in root if e.tag == "vType"]
+        rest = [e for e in root if e.tag != "vType"]
+        rest.sort(key=lambda e: float(e.get("depart", e.get("begin", 0))))
+        new = ET.Element("routes")
+        for e in vt + rest:
+            new.append(e)
+        ET.indent(new, space="  ")
+        ET.ElementTree(new).write(f, encoding="UTF-8", xml_declaration=True)
+
+
+def hazard_check():
+    """Expert vs always-ac on each hazard (report only)."""
+    tasks = []
+    for cfg in sorted(HAZARDS_DIR.glob("*/*.sumocfg")):
+        for drv in ("expert", "always_ac"):
+            tasks.append(dict(cfg=str(cfg), driver=drv, length=600, id=cfg.stem))
+    return run_pool(tasks, 2)
+
+
+# --------------------------------------------------------------------------- verification
+def verify(paths):
+    """Every .sumocfg must run in plain `sumo -c` and contain the ego."""
+    bad = []
+    for cfg in paths:
+        r = subprocess.run([BIN / "sumo", "-c", cfg, "--end", "200", "--no-step-log", "--vehroute-output",
+                            os.devnull], capture_output=True, text=True)
+        if r.returncode != 0 or "Error" in r.stderr:
+            bad.append((cfg, r.stderr[-300:]))
+    return bad
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--only", choices=list(TOWNS), help="rebuild a single town")
+    ap.add_argument("--skip-hazards", action="store_true")
+    ap.add_argument("--jobs", type=int, default=max(1, min(4, os.cpu_count() or 1)))
+    a = ap.parse_args()
+    t0 = time.time()
+    towns = [a.only] if a.only else list(TOWNS)
+    stats = {t: build_town(t, a.jobs) for t in towns}
+    if not a.only and not a.skip_hazards:
+        build_hazards()
+    print(f"\n{'town':16s} {'role':5s} {'#sh':>4s} {'#lg':>4s} {'expDS':>6s} {'aaDS':>6s} "
+          f"{'aaVeh':>6s} {'aaPed':>6s} {'aaRed':>6s} {'aaStop':>6s}  (short routes; long: expDS/aaDS)")
+    for t, s in stats.items():
+        sh, lg = s["short"], s["long"]
+        m = lambda rows, key: sum(r[key] for r in rows) / max(1, len(rows))
+        print(f"{t:16s} {TOWNS[t]['role']:5s} {len(sh):4d} {len(lg):4d} {m(sh, 'expert_ds'):6.1f} {m(sh, 'aa_ds'):6.1f} "
+              f"{m(sh, 'aa_veh'):6.2f} {m(sh, 'aa_ped'):6.2f} {m(sh, 'aa_red'):6.2f} {m(sh, 'aa_stop'):6.2f}"
+              f"  long {m(lg, 'expert_ds'):.1f}/{m(lg, 'aa_ds'):.1f}  [{s['build_s']} s]")
+    print(f"total build time {time.time() - t0:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
