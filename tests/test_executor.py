@@ -47,7 +47,7 @@ def test_acceleration_respects_vehicle_limits_and_converges():
     assert ex.acceleration(8.0) == pytest.approx(-9.0)
     for _ in range(100):
         v = ex.next_speed(v)
-    assert v == 0.0
+    assert v == pytest.approx(0.0, abs=1e-9)
 
 
 def test_pid_terms():

@@ -21,6 +21,8 @@ class EpisodeOutput:
 
     result: CaseResult
     frames: list[Frame] = field(default_factory=list)
+    steps: int = 0  #: simulation steps under the agent's control
+    loop_wall_s: float = 0.0  #: wall time of those steps, agent and scoring included
 
 
 def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> EpisodeOutput:
@@ -47,6 +49,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
     latencies: list[float] = []
     facts = world.facts()
     lane_change = 0
+    first_step, loop0 = world.step_count, time.perf_counter()
     while True:
         if world.step_count % settings.decision_steps == 0:
             observation = world.observe(facts, executor.target_speed)
@@ -79,6 +82,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
         scorer.update(facts)
         if scorer.end_reason is not None:
             break
+    loop_wall = time.perf_counter() - loop0
     lat = np.asarray(latencies) if latencies else np.zeros(1)
     result = CaseResult(
         case=str(spec.path), case_id=spec.case_id, agent=agent.name, seed=seed, status=CaseStatus.SCORED,
@@ -89,5 +93,5 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
         decisions=len(frames), decision_latency_ms_mean=round(float(lat.mean()), 4),
         decision_latency_ms_p99=round(float(np.percentile(lat, 99)), 4),
     )
-    return EpisodeOutput(result=result, frames=frames)
+    return EpisodeOutput(result=result, frames=frames, steps=world.step_count - first_step, loop_wall_s=loop_wall)
 

@@ -59,7 +59,7 @@ class Approach:
     distance: float  #: from the ego's front to the stop line [m]
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)
 class StepFacts:
     """What scoring needs to know about the ego after one simulation step."""
 

@@ -33,8 +33,9 @@ _EGO_VARS = (
 UNSAFE_SPEED_MODE = 32
 #: lane-change mode with SUMO's own lane changing off; only the executor's requests happen
 EXECUTOR_LANE_CHANGE_MODE = 0
-#: extra look-ahead beyond the stop zone at which the next link's state is read [m]
-_APPROACH_MARGIN_M = 6.0
+#: extra look-ahead beyond the stop zone at which the next link's state is read [m]; scoring needs the
+#: state only inside the stop zone and on the last step before the junction
+_APPROACH_MARGIN_M = 1.0
 
 _started = False
 
@@ -206,7 +207,7 @@ class SumoWorld:
         if not lane_id.startswith(":"):
             length, _ = self._lane(lane_id)
             remaining = length - pos
-            if remaining <= self.settings.scoring.stop_sign_zone_m + _APPROACH_MARGIN_M + speed * 2.0:
+            if remaining <= self.settings.scoring.stop_sign_zone_m + _APPROACH_MARGIN_M + speed * self.settings.step_length * 2:
                 links = libsumo.vehicle.getNextLinks(self.ego)
                 if links:
                     approach = Approach(state=links[0][5], distance=remaining)

@@ -1,0 +1,10 @@
+# One image for every leapad-service process (CLI runs now; the HTTP services join it in later versions).
+FROM python:3.11-slim
+WORKDIR /app
+COPY pyproject.toml README.md ./
+COPY leapad_service ./leapad_service
+COPY sumo_scenarios ./sumo_scenarios
+COPY benchmarks ./benchmarks
+RUN pip install --no-cache-dir .
+ENTRYPOINT ["leapad"]
+CMD ["--help"]
