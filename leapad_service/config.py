@@ -8,8 +8,9 @@ Every tunable lives here and can be set by an environment variable with the ``LE
 from __future__ import annotations
 
 from functools import lru_cache
+from typing import Literal
 
-from pydantic import BaseModel, Field, model_validator
+from pydantic import BaseModel, Field, SecretStr, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 
@@ -37,6 +38,66 @@ class ScoringSettings(BaseModel):
     insertion_timeout_s: float = Field(600.0, gt=0, description="give up if SUMO cannot insert the ego by then [s]")
 
 
+class NoiseSettings(BaseModel):
+    """Perception-noise model, off by default, to study robustness."""
+
+    distance_std_m: float = Field(0.0, ge=0, description="std of the range error of each object [m]")
+    speed_std: float = Field(0.0, ge=0, description="std of the speed error [m/s]")
+    miss_rate: float = Field(0.0, ge=0, le=1, description="probability that an object is not detected in a frame")
+
+
+class PerceptionSettings(BaseModel):
+    """What the ego can perceive and which objects count as critical (paper, appendix B)."""
+
+    range_m: float = Field(70.0, gt=0, description="sensor range [m]")
+    field_of_view_deg: float = Field(
+        200.0, gt=0, le=360, description="front, left and right cameras together; objects behind are not seen"
+    )
+    vehicle_near_m: float = Field(20.0, gt=0, description="vehicles and cyclists this close are critical [m]")
+    vehicle_ego_lane_m: float = Field(60.0, gt=0, description="...or this close in the ego lane [m]")
+    pedestrian_m: float = Field(40.0, gt=0, description="pedestrians this close are critical [m]")
+    signal_range_m: float = Field(60.0, gt=0, description="traffic lights and stop signs this close are reported [m]")
+    noise: NoiseSettings = NoiseSettings()
+
+
+class RulesSettings(BaseModel):
+    """Parameters of the offline traffic-rule reasoner (the Analytic Process's ``rules`` backend)."""
+
+    comfort_decel: float = Field(2.5, gt=0, description="deceleration a planned stop uses [m/s^2]")
+    max_decel: float = Field(7.0, gt=0, description="what an emergency stop can still achieve [m/s^2]")
+    reaction_s: float = Field(1.0, ge=0, description="decision period plus executor lag [s]")
+    headway_s: float = Field(2.0, gt=0, description="the two-second rule [s]")
+    standstill_gap_m: float = Field(2.5, ge=0, description="gap kept to a standing leader [m]")
+    pedestrian_gap_m: float = Field(4.0, ge=0, description="gap kept to a pedestrian in the path [m]")
+    stop_line_margin_m: float = Field(1.0, ge=0, description="stop this far before a stop line [m]")
+    yield_window_s: float = Field(3.5, gt=0, description="arrivals closer than this at a conflict point conflict [s]")
+    cross_traffic_range_m: float = Field(50.0, gt=0, description="cross traffic this close is checked [m]")
+
+
+class LLMSettings(BaseModel):
+    """An OpenAI-compatible chat-completions endpoint (GPT-4-class services, vLLM, llama.cpp, Ollama)."""
+
+    base_url: str = Field("http://127.0.0.1:8000/v1", description="up to and including /v1")
+    model: str = "gpt-4o"
+    api_key: SecretStr = SecretStr("")
+    timeout_s: float = Field(30.0, gt=0)
+    retries: int = Field(3, ge=0, description="retries of a failed HTTP call, with exponential backoff")
+    backoff_s: float = Field(0.5, ge=0, description="first backoff; doubles each retry")
+    temperature: float = Field(0.0, ge=0, le=2)
+    max_tokens: int = Field(512, gt=0)
+    fallback: Literal["rules", "error"] = Field(
+        "rules", description="what answers when the reply stays unparsable or the endpoint fails"
+    )
+
+
+class AnalyticSettings(BaseModel):
+    """The Analytic Process (System II)."""
+
+    backend: Literal["rules", "llm"] = "rules"
+    rules: RulesSettings = RulesSettings()
+    llm: LLMSettings = LLMSettings()
+
+
 class Settings(BaseSettings):
     """All settings of leapad-service; read from ``LEAPAD_*`` environment variables."""
 
@@ -50,6 +111,8 @@ class Settings(BaseSettings):
     workers: int = Field(1, ge=1)
     pid: PIDSettings = PIDSettings()
     scoring: ScoringSettings = ScoringSettings()
+    perception: PerceptionSettings = PerceptionSettings()
+    analytic: AnalyticSettings = AnalyticSettings()
     sumo_extra_args: list[str] = Field(default_factory=list, description="extra sumo command-line options")
     time_to_teleport_s: float = Field(300.0, description="SUMO --time-to-teleport for background jams")
 

@@ -44,6 +44,93 @@ class TrafficLightAhead(BaseModel):
     distance: float = Field(description="to the stop line [m]")
 
 
+class ObjectCategory(StrEnum):
+    """Semantic categories of perceived objects."""
+
+    CAR = "car"
+    BUS = "bus"
+    TRUCK = "truck"
+    MOTORCYCLE = "motorcycle"
+    BICYCLE = "bicycle"
+    PEDESTRIAN = "pedestrian"
+    TRAFFIC_LIGHT = "traffic_light"
+    STOP_SIGN = "stop_sign"
+
+
+class LaneKind(StrEnum):
+    """What kind of lane an object stands on."""
+
+    ROAD = "road"
+    SIDEWALK = "sidewalk"
+    CROSSING = "crossing"
+    WALKINGAREA = "walkingarea"
+
+
+class PerceivedObject(BaseModel):
+    """A road user as the ego's sensors report it, in world coordinates (SUMO's convention)."""
+
+    id: str
+    category: ObjectCategory
+    x: float = Field(description="front-bumper centre (vehicles) or centre (persons), east [m]")
+    y: float = Field(description="north [m]")
+    angle: float = Field(description="SUMO heading: 0 = north, clockwise [deg]")
+    speed: float = Field(ge=0, description="[m/s]")
+    lane_id: str = ""
+    lane_kind: LaneKind = LaneKind.ROAD
+    length: float = Field(4.5, gt=0)
+    width: float = Field(1.8, gt=0)
+
+
+class PerceivedLight(BaseModel):
+    """A traffic light ahead; ``controls_ego`` is False for a signal that governs another direction."""
+
+    id: str
+    state: str = Field(description="SUMO link state of the signal: r, y, g, G, ...")
+    distance: float = Field(description="to its stop line along the route [m]")
+    controls_ego: bool = True
+
+
+class PerceivedStopSign(BaseModel):
+    """A stop sign (priority_stop or all-way stop junction) on the route ahead."""
+
+    id: str
+    distance: float = Field(description="to its stop line along the route [m]")
+    all_way: bool = False
+
+
+class Manoeuvre(StrEnum):
+    """The ego's next manoeuvre from its route."""
+
+    STRAIGHT = "straight"
+    LEFT = "left"
+    RIGHT = "right"
+    U_TURN = "u-turn"
+    ARRIVE = "arrive"
+
+
+class RouteContext(BaseModel):
+    """Where the route takes the ego next."""
+
+    manoeuvre: Manoeuvre = Manoeuvre.STRAIGHT
+    junction_distance: float | None = Field(None, description="to the next junction's stop line [m]")
+    link_state: str = Field("", description="SUMO state of the next link: M major, m minor, = equal, s stop, ...")
+    lane_change: int = Field(0, description="lanes to change to stay on the route (+ left, - right)")
+    in_junction: bool = False
+    future_lanes: list[str] = Field(default_factory=list, description="the ego lane's continuation along the route")
+    lane_width: float = 3.2
+
+
+class Perception(BaseModel):
+    """Everything the ego's sensors report at one decision step."""
+
+    objects: list[PerceivedObject] = Field(default_factory=list)
+    lights: list[PerceivedLight] = Field(default_factory=list)
+    stop_signs: list[PerceivedStopSign] = Field(default_factory=list)
+    route: RouteContext = RouteContext()
+    ego_length: float = 4.5
+    ego_width: float = 1.8
+
+
 class Observation(BaseModel):
     """Everything the agent may read at a decision step."""
 
@@ -51,6 +138,67 @@ class Observation(BaseModel):
     step: int
     ego: EgoState
     traffic_light: TrafficLightAhead | None = None
+    perception: Perception | None = Field(None, description="sensor reports; only for agents that perceive")
+
+
+class LaneRelation(StrEnum):
+    """Where an object is relative to the ego's lane."""
+
+    EGO_LANE = "ego lane"
+    LEFT = "left lane"
+    RIGHT = "right lane"
+    OPPOSITE = "opposite lane"
+    CROSSING = "crossing"
+    SIDEWALK = "sidewalk"
+
+
+class Motion(StrEnum):
+    """How an object moves relative to the ego."""
+
+    APPROACHING = "approaching"
+    RECEDING = "receding"
+    CROSSING = "crossing"
+    STOPPED = "stopped"
+
+
+class Box(BaseModel):
+    """An object's footprint in the ego frame: origin at the ego's centre, x forward, y to the left [m]."""
+
+    x: float
+    y: float
+    length: float
+    width: float
+    heading: float = Field(description="relative to the ego's heading, clockwise positive [deg]")
+
+
+class CriticalObject(BaseModel):
+    """One object that matters for the ego's decision, with the paper's four attributes."""
+
+    id: str
+    category: ObjectCategory
+    lane: LaneRelation
+    distance: float = Field(description="from the ego's centre to the object's centre, or to a stop line [m]")
+    box: Box | None = None
+    motion: Motion
+    speed: float = 0.0
+    gap: float | None = Field(None, description="free distance ahead of the ego's front along its path [m]")
+    closing_speed: float = Field(0.0, description="rate at which the gap shrinks [m/s]")
+    ttc: float | None = Field(None, description="time to collision at the current speeds [s]")
+    state: str | None = Field(None, description="traffic lights: red, yellow or green")
+    reasoning: str = ""
+
+
+class SceneDescription(BaseModel):
+    """The scene-understanding output: critical objects, ego state, notices, text and compressed caption."""
+
+    ego: EgoState
+    ego_length: float = 4.5
+    ego_width: float = 1.8
+    route: RouteContext = RouteContext()
+    objects: list[CriticalObject] = Field(default_factory=list)
+    notices: list[str] = Field(default_factory=list)
+    text: str = ""
+    caption: str = Field("", description="F_c: category, lane and distance bin per object, for retrieval")
 
 
 class Decision(BaseModel):
@@ -59,6 +207,11 @@ class Decision(BaseModel):
     action: MetaAction
     reasoning: str = ""
     objects: list[str] = Field(default_factory=list, description="ids of the objects that drove the decision")
+    backend: str | None = Field(None, description="which decision maker produced it")
+    model: str | None = Field(None, description="model name, for learned or LLM backends")
+    prompt_id: str | None = Field(None, description="hash of the system prompt used")
+    fallback: str | None = Field(None, description="why a fallback answered instead of the first choice")
+    scene: SceneDescription | None = Field(None, description="the scene the decision was made on")
 
 
 class InfractionType(StrEnum):
@@ -112,6 +265,13 @@ class Frame(BaseModel):
     action: MetaAction
     reasoning: str = ""
     latency_ms: float
+    scene: str = Field("", description="the scene description D the decision was made on")
+    caption: str = ""
+    objects: list[str] = Field(default_factory=list)
+    backend: str | None = None
+    model: str | None = None
+    prompt_id: str | None = None
+    fallback: str | None = None
 
 
 class CaseResult(BaseModel):

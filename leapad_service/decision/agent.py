@@ -12,11 +12,13 @@ class Agent(Protocol):
     """A driver that the loop asks for a meta-action at the decision rate.
 
     ``native_driver`` is True only for the expert reference: SUMO's own car-following model keeps the ego
-    (with its safety checks on) and the agent's decisions are recorded but not executed.
+    (with its safety checks on) and the agent's decisions are recorded but not executed. ``perceives`` asks
+    the loop to fill ``Observation.perception`` (sensor reports cost a little SUMO time every step).
     """
 
     name: ClassVar[str]
     native_driver: ClassVar[bool]
+    perceives: ClassVar[bool]
 
     def reset(self, case: CaseSpec) -> None:
         """Prepare for a new episode of ``case``."""

@@ -12,6 +12,7 @@ class _ConstantAgent:
 
     name: ClassVar[str]
     native_driver: ClassVar[bool] = False
+    perceives: ClassVar[bool] = False
     action: ClassVar[MetaAction]
     reasoning: ClassVar[str]
 

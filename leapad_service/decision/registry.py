@@ -6,6 +6,7 @@ from collections.abc import Callable
 
 from leapad_service.config import Settings
 from leapad_service.decision.agent import Agent
+from leapad_service.decision.analytic.agent import AnalyticAgent
 from leapad_service.decision.reference import AlwaysAccelerateAgent, IdleAgent, SumoExpertAgent
 
 AgentFactory = Callable[[Settings], Agent]
@@ -14,6 +15,7 @@ _FACTORIES: dict[str, AgentFactory] = {
     SumoExpertAgent.name: lambda settings: SumoExpertAgent(),
     AlwaysAccelerateAgent.name: lambda settings: AlwaysAccelerateAgent(),
     IdleAgent.name: lambda settings: IdleAgent(),
+    AnalyticAgent.name: AnalyticAgent,
 }
 
 

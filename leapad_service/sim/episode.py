@@ -36,7 +36,8 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
     world.wait_for_ego()
     agent.reset(spec)
     native = agent.native_driver
-    setup = world.take_control(native)
+    perceives = agent.perceives
+    setup = world.take_control(native, perceives)
     route_length = setup.route.length - setup.start_progress_m
     scorer = ScoreKeeper(
         cfg=settings.scoring, route_length_m=route_length, start_time=setup.time,
@@ -52,16 +53,19 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
     first_step, loop0 = world.step_count, time.perf_counter()
     while True:
         if world.step_count % settings.decision_steps == 0:
-            observation = world.observe(facts, executor.target_speed)
+            observation = world.observe(facts, executor.target_speed, perceives)
             t0 = time.perf_counter()
             decision: Decision = agent.decide(observation)
             latency_ms = (time.perf_counter() - t0) * 1000.0
             latencies.append(latency_ms)
+            scene = decision.scene
             frames.append(
                 Frame(
                     time=facts.time, speed=facts.speed, target_speed=executor.target_speed,
                     progress_m=facts.progress_m, action=decision.action, reasoning=decision.reasoning,
-                    latency_ms=round(latency_ms, 4),
+                    latency_ms=round(latency_ms, 4), scene=scene.text if scene else "",
+                    caption=scene.caption if scene else "", objects=decision.objects, backend=decision.backend,
+                    model=decision.model, prompt_id=decision.prompt_id, fallback=decision.fallback,
                 )
             )
             if not native:

@@ -13,7 +13,20 @@ import libsumo
 import sumo
 
 from leapad_service.config import Settings
-from leapad_service.schemas import CaseSpec, EgoState, Observation, TrafficLightAhead
+from leapad_service.schemas import (
+    CaseSpec,
+    EgoState,
+    LaneKind,
+    Manoeuvre,
+    ObjectCategory,
+    Observation,
+    Perception,
+    PerceivedLight,
+    PerceivedObject,
+    PerceivedStopSign,
+    RouteContext,
+    TrafficLightAhead,
+)
 from leapad_service.sim.case import CaseError
 from leapad_service.sim.executor import VehicleLimits
 from leapad_service.sim.route import RouteGeometry
@@ -29,6 +42,27 @@ _EGO_VARS = (
     libsumo.VAR_LANEPOSITION,
     libsumo.VAR_ROUTE_INDEX,
 )
+_OBJECT_VARS = (
+    libsumo.VAR_POSITION,
+    libsumo.VAR_SPEED,
+    libsumo.VAR_ANGLE,
+    libsumo.VAR_LANE_ID,
+    libsumo.VAR_VEHICLECLASS,
+    libsumo.VAR_LENGTH,
+    libsumo.VAR_WIDTH,
+)
+#: SUMO vehicle classes -> the scene's categories (anything else with wheels counts as a car)
+_CATEGORY = {
+    "bus": ObjectCategory.BUS, "coach": ObjectCategory.BUS, "tram": ObjectCategory.BUS,
+    "truck": ObjectCategory.TRUCK, "trailer": ObjectCategory.TRUCK, "delivery": ObjectCategory.TRUCK,
+    "motorcycle": ObjectCategory.MOTORCYCLE, "moped": ObjectCategory.MOTORCYCLE,
+    "bicycle": ObjectCategory.BICYCLE, "scooter": ObjectCategory.BICYCLE,
+    "pedestrian": ObjectCategory.PEDESTRIAN,
+}
+_MANOEUVRE = {"s": Manoeuvre.STRAIGHT, "l": Manoeuvre.LEFT, "L": Manoeuvre.LEFT, "r": Manoeuvre.RIGHT,
+              "R": Manoeuvre.RIGHT, "t": Manoeuvre.U_TURN}
+#: link states of stop-sign junctions (``s`` priority_stop minor road, ``w`` all-way stop)
+_STOP_LINK_STATES = frozenset("sw")
 #: speed mode with every check off (sumo-notes): the agent alone keeps the ego safe
 UNSAFE_SPEED_MODE = 32
 #: lane-change mode with SUMO's own lane changing off; only the executor's requests happen
@@ -63,6 +97,8 @@ class SumoWorld:
         self.settings = settings
         self.ego = settings.ego_id
         self._lanes: dict[str, tuple[float, float]] = {}
+        self._lane_kinds: dict[str, LaneKind] = {}
+        self._person_sizes: dict[str, tuple[float, float]] = {}
         self._kinds: dict[str, ActorKind] = {}
         self._route: RouteGeometry | None = None
         self._state: dict[int, object] = {}
@@ -105,6 +141,8 @@ class SumoWorld:
             raise CaseError(f"SUMO could not load {spec.path}: {exc}") from exc
         self._lanes.clear()
         self._kinds.clear()
+        self._lane_kinds.clear()
+        self._person_sizes.clear()
         self.step_count = 0
 
     def step(self) -> None:
@@ -130,13 +168,18 @@ class SumoWorld:
                 raise CaseError(f"SUMO did not insert '{self.ego}' within {limit:.0f} s of the case start")
             self.step()
 
-    def take_control(self, native: bool) -> EgoSetup:
+    def take_control(self, native: bool, perceives: bool = False) -> EgoSetup:
         """Configure the ego for the agent and subscribe to its state.
 
         ``native`` leaves SUMO's own driver in charge (safety on) and only caps its speed; otherwise every
-        SUMO safety check is turned off and the executor commands the speed.
+        SUMO safety check is turned off and the executor commands the speed. ``perceives`` subscribes to
+        the road users around the ego (vehicles and persons within the sensor range).
         """
         v = libsumo.vehicle
+        if perceives:
+            radius = self.settings.perception.range_m
+            v.subscribeContext(self.ego, libsumo.CMD_GET_VEHICLE_VARIABLE, radius, _OBJECT_VARS)
+            v.subscribeContext(self.ego, libsumo.CMD_GET_PERSON_VARIABLE, radius, _OBJECT_VARS)
         v.setMaxSpeed(self.ego, self.settings.v_max)
         if not native:
             v.setSpeedMode(self.ego, UNSAFE_SPEED_MODE)
@@ -240,7 +283,89 @@ class SumoWorld:
             self._kinds[actor] = kind
         return kind
 
-    def observe(self, facts: StepFacts, target_speed: float) -> Observation:
+    def _lane_kind(self, lane_id: str) -> LaneKind:
+        kind = self._lane_kinds.get(lane_id)
+        if kind is None:
+            # netconvert names crossings :J_cN and walking areas :J_wN; sidewalks are pedestrian-only lanes.
+            edge = lane_id.rsplit("_", 1)[0]
+            if lane_id.startswith(":") and edge.rsplit("_", 1)[-1].startswith("c"):
+                kind = LaneKind.CROSSING
+            elif lane_id.startswith(":") and edge.rsplit("_", 1)[-1].startswith("w"):
+                kind = LaneKind.WALKINGAREA
+            elif lane_id and libsumo.lane.getAllowed(lane_id) == ("pedestrian",):
+                kind = LaneKind.SIDEWALK
+            else:
+                kind = LaneKind.ROAD
+            self._lane_kinds[lane_id] = kind
+        return kind
+
+    def _person_size(self, person: str) -> tuple[float, float]:
+        size = self._person_sizes.get(person)
+        if size is None:
+            size = (libsumo.person.getLength(person), libsumo.person.getWidth(person))
+            self._person_sizes[person] = size
+        return size
+
+    def perceive(self, facts: StepFacts) -> Perception:
+        """The sensor reports at a decision step: road users around, lights and stop signs ahead, the route."""
+        v = libsumo.vehicle
+        objects = []
+        for oid, var in (v.getContextSubscriptionResults(self.ego) or {}).items():
+            # libsumo merges person results into the vehicle's and files a person's type variables
+            # (class, length, width) under its vType id: records without a position are those.
+            if oid == self.ego or libsumo.VAR_POSITION not in var:
+                continue
+            x, y = var[libsumo.VAR_POSITION]
+            lane_id = var.get(libsumo.VAR_LANE_ID, "")
+            if libsumo.VAR_VEHICLECLASS in var:
+                category = _CATEGORY.get(var[libsumo.VAR_VEHICLECLASS], ObjectCategory.CAR)
+                length, width, kind = var[libsumo.VAR_LENGTH], var[libsumo.VAR_WIDTH], LaneKind.ROAD
+            else:
+                category, kind = ObjectCategory.PEDESTRIAN, self._lane_kind(lane_id)
+                length, width = self._person_size(oid)
+            objects.append(
+                PerceivedObject(
+                    id=oid, category=category, x=x, y=y, angle=var[libsumo.VAR_ANGLE],
+                    speed=max(var[libsumo.VAR_SPEED], 0.0), lane_id=lane_id, lane_kind=kind,
+                    length=max(length, 0.1), width=max(width, 0.1),
+                )
+            )
+        reach = self.settings.perception.signal_range_m
+        lights = [
+            PerceivedLight(id=tls_id, state=state, distance=dist)
+            for tls_id, _, dist, state in v.getNextTLS(self.ego) if dist <= reach
+        ]
+        lane_id = facts.lane_id
+        internal = lane_id.startswith(":")
+        remaining = 0.0 if internal else self._lane(lane_id)[0] - self._state[libsumo.VAR_LANEPOSITION]
+        stop_signs, route = [], RouteContext(in_junction=internal, lane_change=self.route_lane_offset())
+        dist = remaining
+        links = v.getNextLinks(self.ego)
+        for i, link in enumerate(links):
+            approached, via_length, state, direction = link[0], link[7], link[5], link[6]
+            if i == 0:
+                route.manoeuvre = _MANOEUVRE.get(direction, Manoeuvre.STRAIGHT)
+                route.link_state = state
+                route.junction_distance = None if internal else round(remaining, 2)
+            if dist > reach:
+                break
+            if state in _STOP_LINK_STATES:
+                stop_signs.append(PerceivedStopSign(id=f"stop@{approached}", distance=dist, all_way=state == "w"))
+            dist += via_length + self._lane(approached)[0]
+        if not links:
+            route.manoeuvre = Manoeuvre.ARRIVE
+        if not internal:
+            for best in v.getBestLanes(self.ego):
+                if best[0] == lane_id:
+                    route.future_lanes = list(best[5][1:])
+                    break
+            route.lane_width = libsumo.lane.getWidth(lane_id)
+        return Perception(
+            objects=objects, lights=lights, stop_signs=stop_signs, route=route,
+            ego_length=v.getLength(self.ego), ego_width=v.getWidth(self.ego),
+        )
+
+    def observe(self, facts: StepFacts, target_speed: float, perceives: bool = False) -> Observation:
         """The agent's view at a decision step."""
         st = self._state
         lane_id = facts.lane_id
@@ -257,6 +382,7 @@ class SumoWorld:
                 speed_limit=self._lane(lane_id)[1], progress_m=facts.progress_m, route_length_m=route.length,
             ),
             traffic_light=light,
+            perception=self.perceive(facts) if perceives else None,
         )
 
     # --- commands --------------------------------------------------------------------------------------------

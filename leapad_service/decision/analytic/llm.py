@@ -1,0 +1,89 @@
+"""The ``llm`` backend: any OpenAI-compatible chat-completions endpoint, with retries and one repair turn."""
+
+from __future__ import annotations
+
+import httpx
+from tenacity import Retrying, retry_if_exception, stop_after_attempt, wait_exponential
+
+from leapad_service.config import LLMSettings
+from leapad_service.decision.analytic.prompts import (
+    REPAIR_PROMPT,
+    SYSTEM_PROMPT,
+    ReplyFormatError,
+    parse_reply,
+    prompt_id,
+    user_message,
+)
+from leapad_service.schemas import Decision, SceneDescription
+
+
+class LLMError(RuntimeError):
+    """The endpoint failed, answered in the wrong shape, or the reply stayed unparsable after a repair."""
+
+
+def _retryable(exc: BaseException) -> bool:
+    if isinstance(exc, httpx.TransportError):  # timeouts, refused connections, resets
+        return True
+    if isinstance(exc, httpx.HTTPStatusError):
+        return exc.response.status_code == 429 or exc.response.status_code >= 500
+    return False
+
+
+class LLMBackend:
+    """Asks the configured model for a decision in the paper's prompt structure."""
+
+    backend = "llm"
+
+    def __init__(self, cfg: LLMSettings, system_prompt: str = SYSTEM_PROMPT) -> None:
+        self.cfg = cfg
+        self.system_prompt = system_prompt
+        self.prompt_id = prompt_id(system_prompt)
+        headers = {"Authorization": f"Bearer {cfg.api_key.get_secret_value()}"} if cfg.api_key.get_secret_value() else {}
+        self.client = httpx.Client(base_url=cfg.base_url.rstrip("/"), timeout=cfg.timeout_s, headers=headers)
+
+    def close(self) -> None:
+        """Close the pooled HTTP connections."""
+        self.client.close()
+
+    def complete(self, messages: list[dict[str, str]]) -> str:
+        """One chat completion; transport errors, 429 and 5xx are retried with exponential backoff."""
+        body = {"model": self.cfg.model, "messages": messages, "temperature": self.cfg.temperature,
+                "max_tokens": self.cfg.max_tokens}
+        retrying = Retrying(
+            stop=stop_after_attempt(self.cfg.retries + 1),
+            wait=wait_exponential(multiplier=self.cfg.backoff_s, max=30.0),
+            retry=retry_if_exception(_retryable),
+            reraise=True,
+        )
+        try:
+            for attempt in retrying:
+                with attempt:
+                    response = self.client.post("/chat/completions", json=body)
+                    response.raise_for_status()
+        except httpx.HTTPError as exc:
+            raise LLMError(f"chat completion failed at {self.cfg.base_url}: {exc}") from exc
+        try:
+            content = response.json()["choices"][0]["message"]["content"]
+        except (ValueError, KeyError, IndexError, TypeError) as exc:
+            raise LLMError(f"the endpoint's answer is not a chat completion: {response.text[:200]!r}") from exc
+        if not isinstance(content, str):
+            raise LLMError(f"the completion's content is {type(content).__name__}, not text")
+        return content
+
+    def decide(self, scene: SceneDescription) -> Decision:
+        """Ask for a decision; an unparsable reply gets one repair request, then :class:`LLMError`."""
+        messages = [{"role": "system", "content": self.system_prompt},
+                    {"role": "user", "content": user_message(scene)}]
+        reply = self.complete(messages)
+        try:
+            reasoning, action = parse_reply(reply)
+        except ReplyFormatError as first:
+            messages += [{"role": "assistant", "content": reply},
+                         {"role": "user", "content": REPAIR_PROMPT.format(error=first)}]
+            reply = self.complete(messages)
+            try:
+                reasoning, action = parse_reply(reply)
+            except ReplyFormatError as second:
+                raise LLMError(f"unparsable reply after one repair request: {second}") from second
+        return Decision(action=action, reasoning=reasoning, backend=self.backend, model=self.cfg.model,
+                        prompt_id=self.prompt_id)

@@ -1,0 +1,85 @@
+"""The LLM prompt of the Analytic Process (paper, appendix D): system prompt, user message, strict parsing."""
+
+from __future__ import annotations
+
+import hashlib
+import re
+
+from leapad_service.schemas import MetaAction, SceneDescription
+
+SYSTEM_PROMPT = """\
+# Task
+You are the rational driver of an autonomous car (the ego) in a closed-loop simulation. Every half second you
+receive a description of the critical objects around the ego (category, lane, distance, motion and why they
+matter), the ego's state and notices about the road ahead. Analyse the scene step by step and choose one
+meta-action for the next half second. Safety comes first, then traffic rules, then progress.
+
+# Meta-actions
+- AC: accelerate, raise the target speed by 1 m/s.
+- DC: decelerate, lower the target speed by 1 m/s.
+- IDLE: keep the current target speed.
+- STOP: brake to a standstill (target speed 0).
+
+# Traffic rules
+1. Never collide: keep a safe distance to the vehicle ahead (at least two seconds at your speed) and stop
+   for any vehicle, cyclist or pedestrian standing in your path.
+2. Red light: stop before the stop line. Yellow light: stop if you can still stop comfortably, otherwise
+   continue. Green light: proceed, but still yield to anyone already in the intersection.
+3. Stop sign: come to a complete stop (below 0.1 m/s) within 4 m of the stop line, then proceed only when no
+   cross traffic is close.
+4. Pedestrians on or stepping onto a crossing have the right of way: stop and let them cross.
+5. At intersections without signals give way to traffic with priority; when turning left give way to
+   oncoming traffic.
+6. Do not exceed the speed limit; drive at it when the road is clear.
+
+# Output format
+Answer in exactly this format and nothing else:
+## Reasoning
+<your step-by-step analysis of the critical objects, lights and signs, and what they require>
+## Decision
+<one of: AC, DC, IDLE, STOP>
+"""
+
+REPAIR_PROMPT = """\
+Your previous answer could not be used: {error}
+Answer again in exactly this format, with the decision being one of AC, DC, IDLE, STOP and nothing after it:
+## Reasoning
+<analysis>
+## Decision
+<meta-action>"""
+
+_REPLY = re.compile(r"^\s*##\s*Reasoning\s*\n(?P<reasoning>.*?)\n\s*##\s*Decision\s*\n\s*(?P<action>\S+)\s*$",
+                    re.DOTALL)
+ACTIONS = (MetaAction.AC, MetaAction.DC, MetaAction.IDLE, MetaAction.STOP)
+
+
+class ReplyFormatError(ValueError):
+    """A model reply that does not follow the required output format."""
+
+
+def prompt_id(system_prompt: str = SYSTEM_PROMPT) -> str:
+    """Short stable hash of a system prompt, recorded with every decision it produced."""
+    return hashlib.sha256(system_prompt.encode()).hexdigest()[:12]
+
+
+def user_message(scene: SceneDescription) -> str:
+    """The user turn: the scene description with the ego state and notices."""
+    return scene.text
+
+
+def parse_reply(text: str) -> tuple[str, MetaAction]:
+    """(reasoning, meta-action) of a reply in the required format; :class:`ReplyFormatError` otherwise."""
+    match = _REPLY.match(text or "")
+    if match is None:
+        raise ReplyFormatError("expected '## Reasoning', the analysis, '## Decision' and one meta-action")
+    word = match.group("action").strip().strip(".").upper()
+    try:
+        action = MetaAction(word)
+    except ValueError:
+        raise ReplyFormatError(f"'{match.group('action')}' is not one of AC, DC, IDLE, STOP") from None
+    if action not in ACTIONS:
+        raise ReplyFormatError(f"'{word}' is not one of AC, DC, IDLE, STOP")
+    reasoning = match.group("reasoning").strip()
+    if not reasoning:
+        raise ReplyFormatError("the reasoning is empty")
+    return reasoning, action

@@ -1,0 +1,1 @@
+"""Scene understanding: from sensor reports to critical objects, their attributes, text and caption."""

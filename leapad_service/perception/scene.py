@@ -1,0 +1,192 @@
+"""Scene understanding: pick the critical objects (paper, appendix B) and describe them.
+
+Pure logic over an :class:`~leapad_service.schemas.Observation`'s perception: no libsumo here.
+"""
+
+from __future__ import annotations
+
+import math
+
+from leapad_service.config import PerceptionSettings
+from leapad_service.perception.captions import caption, scene_text
+from leapad_service.perception.geometry import EgoFrame, bearing_deg, relative_angle, velocity_local
+from leapad_service.perception.reasoning import light_reasoning, object_reasoning, stop_sign_reasoning
+from leapad_service.schemas import (
+    Box,
+    CriticalObject,
+    EgoState,
+    LaneKind,
+    LaneRelation,
+    Manoeuvre,
+    Motion,
+    Observation,
+    ObjectCategory,
+    Perception,
+    PerceivedObject,
+    RouteContext,
+    SceneDescription,
+)
+
+#: SUMO link states, by what they mean for the ego
+RED = frozenset("rRu")
+YELLOW = frozenset("yY")
+STOPPED_SPEED = 0.3  # [m/s] below this an object counts as standing
+_VULNERABLE = {ObjectCategory.PEDESTRIAN}
+
+
+def light_colour(state: str) -> str:
+    """red / yellow / green / off for a SUMO signal state character."""
+    if state in RED:
+        return "red"
+    if state in YELLOW:
+        return "yellow"
+    if state in "gG":
+        return "green"
+    return "off"
+
+
+def _edge(lane_id: str) -> str:
+    return lane_id.rsplit("_", 1)[0]
+
+
+def _index(lane_id: str) -> int:
+    tail = lane_id.rsplit("_", 1)[-1]
+    return int(tail) if tail.isdigit() else 0
+
+
+def lane_relation(
+    obj: PerceivedObject, rel_heading: float, left: float, ego: EgoState, route: RouteContext
+) -> LaneRelation:
+    """Which lane an object is in relative to the ego, from lane ids where they tell and geometry elsewhere."""
+    if obj.category is ObjectCategory.PEDESTRIAN and obj.lane_kind is not LaneKind.ROAD:
+        return LaneRelation.CROSSING if obj.lane_kind is LaneKind.CROSSING else LaneRelation.SIDEWALK
+    if obj.lane_id and (obj.lane_id == ego.lane_id or obj.lane_id in route.future_lanes):
+        return LaneRelation.EGO_LANE
+    if abs(rel_heading) > 135.0:
+        return LaneRelation.OPPOSITE
+    if abs(rel_heading) > 45.0:
+        return LaneRelation.CROSSING
+    if obj.lane_id and not obj.lane_id.startswith(":"):
+        edge = _edge(obj.lane_id)
+        same_edge = [ln for ln in [ego.lane_id, *route.future_lanes] if _edge(ln) == edge]
+        if same_edge:
+            return LaneRelation.LEFT if _index(obj.lane_id) > _index(same_edge[0]) else LaneRelation.RIGHT
+    half = route.lane_width / 2.0
+    if abs(left) <= half:
+        return LaneRelation.EGO_LANE
+    return LaneRelation.LEFT if left > 0 else LaneRelation.RIGHT
+
+
+class SceneBuilder:
+    """Turns perception into a :class:`SceneDescription` with the paper's critical-object rules."""
+
+    def __init__(self, cfg: PerceptionSettings) -> None:
+        self.cfg = cfg
+
+    def describe(self, observation: Observation) -> SceneDescription:
+        """The scene description for one decision step."""
+        perception = observation.perception or Perception()
+        ego = observation.ego
+        route = perception.route
+        frame = EgoFrame.from_front(ego.x, ego.y, ego.angle, perception.ego_length)
+        objects: list[CriticalObject] = []
+        for obj in perception.objects:
+            crit = self._object(obj, frame, ego, perception)
+            if crit is not None:
+                objects.append(crit)
+        # Lights and stop signs are reported along the route, so their distances are to the stop line.
+        for light in perception.lights:
+            if light.controls_ego and light.distance <= self.cfg.signal_range_m:
+                colour = light_colour(light.state)
+                objects.append(
+                    CriticalObject(
+                        id=light.id, category=ObjectCategory.TRAFFIC_LIGHT, lane=LaneRelation.EGO_LANE,
+                        distance=round(light.distance, 2), motion=Motion.STOPPED, state=colour,
+                        gap=round(light.distance, 2), reasoning=light_reasoning(colour, light.distance, ego),
+                    )
+                )
+        for sign in perception.stop_signs:
+            if sign.distance <= self.cfg.signal_range_m:
+                objects.append(
+                    CriticalObject(
+                        id=sign.id, category=ObjectCategory.STOP_SIGN, lane=LaneRelation.EGO_LANE,
+                        distance=round(sign.distance, 2), motion=Motion.STOPPED, gap=round(sign.distance, 2),
+                        reasoning=stop_sign_reasoning(sign.distance, sign.all_way),
+                    )
+                )
+        objects.sort(key=lambda o: (o.distance, o.id))
+        notices = self._notices(route, objects)
+        return SceneDescription(
+            ego=ego, ego_length=perception.ego_length, ego_width=perception.ego_width, route=route,
+            objects=objects, notices=notices,
+            text=scene_text(ego, objects, notices), caption=caption(objects),
+        )
+
+    def _object(
+        self, obj: PerceivedObject, frame: EgoFrame, ego: EgoState, perception: Perception
+    ) -> CriticalObject | None:
+        rel = relative_angle(obj.angle, ego.angle)
+        # A vehicle's SUMO position is its front bumper; a person's is its centre.
+        shift = obj.length / 2.0 if obj.category is not ObjectCategory.PEDESTRIAN else 0.0
+        hx, hy = math.sin(math.radians(obj.angle)), math.cos(math.radians(obj.angle))
+        fwd, left = frame.to_local(obj.x - hx * shift, obj.y - hy * shift)
+        distance = math.hypot(fwd, left)
+        if distance > self.cfg.range_m or abs(bearing_deg(fwd, left)) > self.cfg.field_of_view_deg / 2.0:
+            return None
+        lane = lane_relation(obj, rel, left, ego, perception.route)
+        if not self._is_critical(obj.category, lane, distance, fwd):
+            return None
+        vf, vl = velocity_local(obj.speed, rel)
+        extent = abs(obj.length * math.cos(math.radians(rel))) + abs(obj.width * math.sin(math.radians(rel)))
+        in_path = fwd > 0 and abs(left) <= (perception.ego_width + obj.width) / 2.0 + 0.3
+        gap = closing = ttc = None
+        if in_path or (lane is LaneRelation.EGO_LANE and fwd > 0):
+            gap = max(fwd - extent / 2.0 - perception.ego_length / 2.0, 0.0)
+            closing = ego.speed - vf
+            ttc = gap / closing if closing > 0.1 else None
+        motion = self._motion(obj.speed, rel, fwd, left, vf - ego.speed, vl)
+        crit = CriticalObject(
+            id=obj.id, category=obj.category, lane=lane, distance=round(distance, 2), motion=motion,
+            speed=round(obj.speed, 2),
+            box=Box(x=round(fwd, 2), y=round(left, 2), length=obj.length, width=obj.width, heading=round(rel, 1)),
+            gap=None if gap is None else round(gap, 2),
+            closing_speed=0.0 if closing is None else round(closing, 2),
+            ttc=None if ttc is None else round(ttc, 2),
+        )
+        crit.reasoning = object_reasoning(crit, lateral_speed=vl, route=perception.route)
+        return crit
+
+    def _is_critical(self, category: ObjectCategory, lane: LaneRelation, distance: float, fwd: float) -> bool:
+        if category in _VULNERABLE:
+            return distance <= self.cfg.pedestrian_m
+        if distance <= self.cfg.vehicle_near_m:
+            return True
+        return lane is LaneRelation.EGO_LANE and fwd > 0 and distance <= self.cfg.vehicle_ego_lane_m
+
+    @staticmethod
+    def _motion(speed: float, rel: float, fwd: float, left: float, dvf: float, dvl: float) -> Motion:
+        if speed < STOPPED_SPEED:
+            return Motion.STOPPED
+        if 30.0 < abs(rel) < 150.0:
+            return Motion.CROSSING
+        norm = math.hypot(fwd, left) or 1.0
+        radial = (dvf * fwd + dvl * left) / norm
+        return Motion.APPROACHING if radial < -STOPPED_SPEED else Motion.RECEDING
+
+    @staticmethod
+    def _notices(route: RouteContext, objects: list[CriticalObject]) -> list[str]:
+        notes = []
+        if route.in_junction:
+            notes.append("You are inside an intersection.")
+        elif route.junction_distance is not None and route.junction_distance <= 30.0:
+            notes.append(f"Intersection ahead in {route.junction_distance:.0f} m.")
+        if route.manoeuvre in (Manoeuvre.LEFT, Manoeuvre.RIGHT, Manoeuvre.U_TURN) and (
+            route.junction_distance is not None and route.junction_distance <= 40.0
+        ):
+            notes.append(f"Your route turns {route.manoeuvre.value} at the next intersection.")
+        if any(o.category is ObjectCategory.STOP_SIGN for o in objects):
+            notes.append("Stop sign ahead: a full stop at the line is required.")
+        if route.lane_change:
+            side = "left" if route.lane_change > 0 else "right"
+            notes.append(f"Change {abs(route.lane_change)} lane(s) to the {side} to stay on the route.")
+        return notes
