@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from enum import StrEnum
 from pathlib import Path
 from typing import Annotated
 
@@ -12,6 +13,13 @@ from leapad_service.decision.registry import agent_names
 from leapad_service.evaluation.cases import CaseSelectionError, expand_cases
 from leapad_service.evaluation.evaluate import evaluate
 from leapad_service.evaluation.results import ResumeMismatchError, summary_markdown
+
+class Backend(StrEnum):
+    """Analytic Process backends."""
+
+    rules = "rules"
+    llm = "llm"
+
 
 app = typer.Typer(help="leapad-service: closed-loop SUMO co-simulation for knowledge-driven driving agents.",
                   no_args_is_help=True, add_completion=False)
@@ -32,19 +40,28 @@ def eval_cmd(
     cases: Annotated[list[str], typer.Argument(help="case files (.sumocfg, or .rou.xml with --net), globs or directories")],
     agent: Annotated[str, typer.Option(help="agent name (see `leapad agents`)", callback=_check_agent)] = "sumo",
     out: Annotated[Path, typer.Option(help="results directory")] = Path("runs/eval"),
-    workers: Annotated[int, typer.Option(min=1, help="parallel SUMO worker processes")] = 1,
+    workers: Annotated[int | None, typer.Option(min=1, help="parallel SUMO worker processes (default: settings)")] = None,
     seed: Annotated[int | None, typer.Option(help="SUMO seed (default: settings)")] = None,
     resume: Annotated[bool, typer.Option(help="skip cases already scored in OUT")] = False,
     net: Annotated[str | None, typer.Option(help="network for .rou.xml cases")] = None,
     ego_id: Annotated[str | None, typer.Option(help="id of the ego vehicle (default: settings, 'ego')")] = None,
+    backend: Annotated[
+        Backend | None, typer.Option(help="Analytic Process backend (default: settings, LEAPAD_ANALYTIC__BACKEND)")
+    ] = None,
 ) -> None:
     """Score an agent over SUMO cases; writes OUT/results.json, results.csv and results.md."""
     settings = get_settings()
     if ego_id:
         settings = settings.model_copy(update={"ego_id": ego_id})
+    if backend is not None:
+        settings = settings.model_copy(
+            update={"analytic": settings.analytic.model_copy(update={"backend": backend.value})}
+        )
     try:
         selected = expand_cases(cases)
-        store, summary = evaluate(selected, agent, out, settings, workers=workers, seed=seed, resume=resume, net=net)
+        store, summary = evaluate(
+            selected, agent, out, settings, workers=workers or settings.workers, seed=seed, resume=resume, net=net
+        )
     except (CaseSelectionError, ResumeMismatchError) as exc:
         raise typer.BadParameter(str(exc)) from exc
     for r in store.ordered():

@@ -9,6 +9,7 @@ import numpy as np
 
 from leapad_service.config import Settings
 from leapad_service.decision.agent import Agent
+from leapad_service.perception.noise import PerceptionNoise
 from leapad_service.schemas import CaseResult, CaseSpec, CaseStatus, Decision, Frame
 from leapad_service.sim.executor import ActionExecutor
 from leapad_service.sim.scoring import ScoreKeeper, route_timeout_s
@@ -44,6 +45,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
         start_progress_m=setup.start_progress_m,
         timeout_s=route_timeout_s(settings.scoring, route_length, setup.speed_limit),
     )
+    noise = PerceptionNoise(settings.perception.noise, seed)
     executor = ActionExecutor(settings, setup.limits)
     executor.reset(world.speed)
     frames: list[Frame] = []
@@ -54,6 +56,8 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
     while True:
         if world.step_count % settings.decision_steps == 0:
             observation = world.observe(facts, executor.target_speed, perceives)
+            if observation.perception is not None and noise.enabled:
+                observation.perception = noise.apply(observation.perception, observation.ego)
             t0 = time.perf_counter()
             decision: Decision = agent.decide(observation)
             latency_ms = (time.perf_counter() - t0) * 1000.0

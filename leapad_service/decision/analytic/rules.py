@@ -43,6 +43,20 @@ class Bound:
     object_id: str | None = None
 
 
+#: acceleration the ego is assumed to use when estimating its arrival at a conflict point [m/s^2]
+PLANNING_ACCEL = 2.0
+
+
+def time_to_reach(distance: float, speed: float, v_max: float, accel: float = PLANNING_ACCEL) -> float:
+    """Time to cover ``distance`` from ``speed``, accelerating at ``accel`` up to ``v_max`` [s]."""
+    speed = min(max(speed, 0.0), v_max)
+    t_acc = (v_max - speed) / accel
+    d_acc = speed * t_acc + 0.5 * accel * t_acc**2
+    if distance <= d_acc:
+        return (-speed + math.sqrt(speed * speed + 2.0 * accel * distance)) / accel
+    return t_acc + (distance - d_acc) / v_max
+
+
 def format_reply(reasoning: str, action: MetaAction) -> str:
     """The paper's output format."""
     return f"## Reasoning\n{reasoning.strip()}\n## Decision\n{action.value}"
@@ -130,7 +144,6 @@ class RuleReasoner:
         route = scene.route
         if obj.distance > cfg.cross_traffic_range_m or route.junction_distance is None and not route.in_junction:
             return []
-        ego_speed = max(scene.ego.speed, 1.0)
         if obj.lane is LaneRelation.OPPOSITE:
             if route.manoeuvre is not Manoeuvre.LEFT or box.x <= 0:
                 return []
@@ -143,7 +156,7 @@ class RuleReasoner:
             x_conflict = box.x + vf * t_obj
             if x_conflict < -2.0:
                 return []
-        t_ego = max(x_conflict, 0.0) / ego_speed
+        t_ego = time_to_reach(max(x_conflict, 0.0), scene.ego.speed, self.v_max)
         must_yield = route.link_state in YIELD_STATES
         window = cfg.yield_window_s if must_yield else cfg.yield_window_s / 2.5
         if t_obj > 8.0 or (t_obj - t_ego) > window or (t_ego - t_obj) > window:
@@ -155,7 +168,8 @@ class RuleReasoner:
             return [Bound(0.0, True, f"{obj.category.value} {obj.id} about to cross the path inside the "
                                      "junction: stop", obj.id)]
         line = (route.junction_distance or 0.0) - cfg.stop_line_margin_m
-        speed = self.stop_speed(line)
+        # Already at the line: hold rather than creep into the conflict.
+        speed = self.stop_speed(line) if line > cfg.standstill_gap_m else 0.0
         who = "has the right of way" if must_yield else "is not stopping"
         return [Bound(speed, True, f"{obj.category.value} {obj.id} {who} and reaches the conflict point in "
                                    f"{t_obj:.1f} s (ego {t_ego:.1f} s): yield at the line, at most {speed:.1f} m/s",
