@@ -70,7 +70,9 @@ class RulesSettings(BaseModel):
     standstill_gap_m: float = Field(2.5, ge=0, description="gap kept to a standing leader [m]")
     pedestrian_gap_m: float = Field(4.0, ge=0, description="gap kept to a pedestrian in the path [m]")
     stop_line_margin_m: float = Field(1.0, ge=0, description="stop this far before a stop line [m]")
-    yield_window_s: float = Field(3.5, gt=0, description="arrivals closer than this at a conflict point conflict [s]")
+    yield_margin_s: float = Field(
+        1.5, ge=0, description="safety margin between the ego's and a priority vehicle's use of a conflict point [s]"
+    )
     cross_traffic_range_m: float = Field(50.0, gt=0, description="cross traffic this close is checked [m]")
 
 

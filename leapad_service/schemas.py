@@ -79,6 +79,9 @@ class PerceivedObject(BaseModel):
     lane_kind: LaneKind = LaneKind.ROAD
     length: float = Field(4.5, gt=0)
     width: float = Field(1.8, gt=0)
+    route_distance: float | None = Field(
+        None, description="along the ego's path from its front to the object's front, if on that path [m]"
+    )
 
 
 class PerceivedLight(BaseModel):

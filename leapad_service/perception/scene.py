@@ -60,6 +60,8 @@ def lane_relation(
     """Which lane an object is in relative to the ego, from lane ids where they tell and geometry elsewhere."""
     if obj.category is ObjectCategory.PEDESTRIAN and obj.lane_kind is not LaneKind.ROAD:
         return LaneRelation.CROSSING if obj.lane_kind is LaneKind.CROSSING else LaneRelation.SIDEWALK
+    if obj.route_distance is not None:
+        return LaneRelation.EGO_LANE
     if obj.lane_id and (obj.lane_id == ego.lane_id or obj.lane_id in route.future_lanes):
         return LaneRelation.EGO_LANE
     if abs(rel_heading) > 135.0:
@@ -137,14 +139,23 @@ class SceneBuilder:
         if not self._is_critical(obj.category, lane, distance, fwd):
             return None
         vf, vl = velocity_local(obj.speed, rel)
-        extent = abs(obj.length * math.cos(math.radians(rel))) + abs(obj.width * math.sin(math.radians(rel)))
-        in_path = fwd > 0 and abs(left) <= (perception.ego_width + obj.width) / 2.0 + 0.3
         gap = closing = ttc = None
-        if in_path or (lane is LaneRelation.EGO_LANE and fwd > 0):
+        on_route = obj.route_distance is not None and obj.route_distance > 0
+        if on_route:
+            # On the ego's own path: measure along it (it may bend through a junction).
+            gap = max(obj.route_distance - (obj.length if shift else 0.0), 0.0)
+            closing = ego.speed - obj.speed
+        elif fwd > 0 and abs(left) <= (perception.ego_width + obj.width) / 2.0 + 0.3:
+            extent = abs(obj.length * math.cos(math.radians(rel))) + abs(obj.width * math.sin(math.radians(rel)))
             gap = max(fwd - extent / 2.0 - perception.ego_length / 2.0, 0.0)
             closing = ego.speed - vf
-            ttc = gap / closing if closing > 0.1 else None
-        motion = self._motion(obj.speed, rel, fwd, left, vf - ego.speed, vl)
+        if gap is not None and closing is not None and closing > 0.1:
+            ttc = gap / closing
+        if on_route:
+            motion = Motion.STOPPED if obj.speed < STOPPED_SPEED else (
+                Motion.APPROACHING if closing > STOPPED_SPEED else Motion.RECEDING)
+        else:
+            motion = self._motion(obj.speed, rel, fwd, left, vf - ego.speed, vl)
         crit = CriticalObject(
             id=obj.id, category=obj.category, lane=lane, distance=round(distance, 2), motion=motion,
             speed=round(obj.speed, 2),

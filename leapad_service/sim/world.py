@@ -47,6 +47,7 @@ _OBJECT_VARS = (
     libsumo.VAR_SPEED,
     libsumo.VAR_ANGLE,
     libsumo.VAR_LANE_ID,
+    libsumo.VAR_LANEPOSITION,
     libsumo.VAR_VEHICLECLASS,
     libsumo.VAR_LENGTH,
     libsumo.VAR_WIDTH,
@@ -309,6 +310,8 @@ class SumoWorld:
     def perceive(self, facts: StepFacts) -> Perception:
         """The sensor reports at a decision step: road users around, lights and stop signs ahead, the route."""
         v = libsumo.vehicle
+        reach = self.settings.perception.signal_range_m
+        route, offsets, stop_signs = self._route_ahead(facts.lane_id, reach)
         objects = []
         for oid, var in (v.getContextSubscriptionResults(self.ego) or {}).items():
             # libsumo merges person results into the vehicle's and files a person's type variables
@@ -323,47 +326,66 @@ class SumoWorld:
             else:
                 category, kind = ObjectCategory.PEDESTRIAN, self._lane_kind(lane_id)
                 length, width = self._person_size(oid)
+            start = offsets.get(lane_id)
             objects.append(
                 PerceivedObject(
                     id=oid, category=category, x=x, y=y, angle=var[libsumo.VAR_ANGLE],
                     speed=max(var[libsumo.VAR_SPEED], 0.0), lane_id=lane_id, lane_kind=kind,
                     length=max(length, 0.1), width=max(width, 0.1),
+                    route_distance=None if start is None else start + var[libsumo.VAR_LANEPOSITION],
                 )
             )
-        reach = self.settings.perception.signal_range_m
         lights = [
             PerceivedLight(id=tls_id, state=state, distance=dist)
             for tls_id, _, dist, state in v.getNextTLS(self.ego) if dist <= reach
         ]
-        lane_id = facts.lane_id
-        internal = lane_id.startswith(":")
-        remaining = 0.0 if internal else self._lane(lane_id)[0] - self._state[libsumo.VAR_LANEPOSITION]
-        stop_signs, route = [], RouteContext(in_junction=internal, lane_change=self.route_lane_offset())
-        dist = remaining
-        links = v.getNextLinks(self.ego)
-        for i, link in enumerate(links):
-            approached, via_length, state, direction = link[0], link[7], link[5], link[6]
-            if i == 0:
-                route.manoeuvre = _MANOEUVRE.get(direction, Manoeuvre.STRAIGHT)
-                route.link_state = state
-                route.junction_distance = None if internal else round(remaining, 2)
-            if dist > reach:
-                break
-            if state in _STOP_LINK_STATES:
-                stop_signs.append(PerceivedStopSign(id=f"stop@{approached}", distance=dist, all_way=state == "w"))
-            dist += via_length + self._lane(approached)[0]
-        if not links:
-            route.manoeuvre = Manoeuvre.ARRIVE
-        if not internal:
-            for best in v.getBestLanes(self.ego):
-                if best[0] == lane_id:
-                    route.future_lanes = list(best[5][1:])
-                    break
-            route.lane_width = libsumo.lane.getWidth(lane_id)
         return Perception(
             objects=objects, lights=lights, stop_signs=stop_signs, route=route,
             ego_length=v.getLength(self.ego), ego_width=v.getWidth(self.ego),
         )
+
+    def _route_ahead(
+        self, lane_id: str, reach: float
+    ) -> tuple[RouteContext, dict[str, float], list[PerceivedStopSign]]:
+        """The route context, where each lane of the ego's path ahead starts (metres from the ego's front)
+        and the stop signs on it."""
+        v = libsumo.vehicle
+        internal = lane_id.startswith(":")
+        pos = self._state[libsumo.VAR_LANEPOSITION]
+        offsets = {lane_id: -pos}
+        line = self._lane(lane_id)[0] - pos  # to the end of the current lane
+        route = RouteContext(in_junction=internal, lane_change=0 if internal else self.route_lane_offset(),
+                             lane_width=libsumo.lane.getWidth(lane_id))
+        best = v.getBestLanes(self.ego)
+        if internal:
+            # Inside a junction: the path continues on the next normal lane, then over the next links.
+            if best:
+                nxt = best[0][0]
+                offsets[nxt] = line
+                line += self._lane(nxt)[0]
+                route.future_lanes = [nxt, *best[0][5][1:]]
+        else:
+            for entry in best:
+                if entry[0] == lane_id:
+                    route.future_lanes = list(entry[5][1:])
+                    break
+        stop_signs = []
+        links = v.getNextLinks(self.ego)
+        for i, (approached, _, _, _, via, state, direction, via_length) in enumerate(links):
+            if i == 0:
+                route.manoeuvre = _MANOEUVRE.get(direction, Manoeuvre.STRAIGHT)
+                route.link_state = state
+                route.junction_distance = round(line, 2)
+            if line > reach:
+                break
+            if state in _STOP_LINK_STATES:
+                stop_signs.append(PerceivedStopSign(id=f"stop@{approached}", distance=line, all_way=state == "w"))
+            offsets.setdefault(via, line)
+            offsets.setdefault(approached, line + via_length)
+            line += via_length + self._lane(approached)[0]
+        if not links:
+            route.manoeuvre = Manoeuvre.ARRIVE
+        return route, offsets, stop_signs
 
     def observe(self, facts: StepFacts, target_speed: float, perceives: bool = False) -> Observation:
         """The agent's view at a decision step."""

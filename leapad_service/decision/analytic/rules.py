@@ -139,41 +139,56 @@ class RuleReasoner:
         return []
 
     def _conflict_bounds(self, obj: CriticalObject, scene: SceneDescription, vf: float, vl: float) -> list[Bound]:
-        cfg = self.cfg
-        box = obj.box
-        route = scene.route
-        if obj.distance > cfg.cross_traffic_range_m or route.junction_distance is None and not route.in_junction:
-            return []
-        if obj.lane is LaneRelation.OPPOSITE:
-            if route.manoeuvre is not Manoeuvre.LEFT or box.x <= 0:
-                return []
-            t_obj = max(box.x, 0.0) / max(-vf, 0.1) if vf < 0 else math.inf
-            x_conflict = route.junction_distance or 0.0
-        else:
-            if abs(vl) < 0.3 or box.y * vl > 0:  # not moving towards the ego's path
-                return []
-            t_obj = abs(box.y) / abs(vl)
-            x_conflict = box.x + vf * t_obj
-            if x_conflict < -2.0:
-                return []
-        t_ego = time_to_reach(max(x_conflict, 0.0), scene.ego.speed, self.v_max)
-        must_yield = route.link_state in YIELD_STATES
-        window = cfg.yield_window_s if must_yield else cfg.yield_window_s / 2.5
-        if t_obj > 8.0 or (t_obj - t_ego) > window or (t_ego - t_obj) > window:
+        """Cross or oncoming traffic whose occupation of the conflict point overlaps the ego's."""
+        cfg, box, route = self.cfg, obj.box, scene.route
+        if obj.distance > cfg.cross_traffic_range_m:
             return []
         if route.in_junction:
-            # Inside the junction stopping blocks it; only brake if the other is about to arrive.
+            jd = 0.0
+        elif route.junction_distance is None or route.junction_distance > cfg.cross_traffic_range_m:
+            return []
+        else:
+            jd = route.junction_distance
+        state = route.link_state
+        if obj.lane is LaneRelation.OPPOSITE:
+            if route.manoeuvre not in (Manoeuvre.LEFT, Manoeuvre.U_TURN) or box.x <= 0 or vf >= -0.3:
+                return []
+            x_c = scene.ego_length / 2.0 + jd + route.lane_width * 1.5  # where a left turn cuts the oncoming lanes
+            d_obj = box.x - box.length / 2.0 - x_c
+            if d_obj < -box.length:
+                return []  # already past the conflict point
+            t_obj = max(d_obj, 0.0) / -vf
+            clear_obj = t_obj + (box.length + 3.0) / -vf
+            must_yield = state in YIELD_STATES
+        else:
+            if abs(vl) < 0.3 or box.y * vl > 0:
+                return []  # not moving towards the ego's path
+            reach = max(abs(box.y) - box.width / 2.0 - scene.ego_width / 2.0, 0.0)
+            t_obj = reach / abs(vl)
+            x_c = box.x + vf * t_obj
+            if x_c < 0.0:
+                return []
+            clear_obj = t_obj + (box.length + scene.ego_width + 1.0) / abs(vl)
+            must_yield = state in YIELD_STATES and state != "g"  # permissive green: only oncoming has priority
+        d_ego = max(x_c - scene.ego_length / 2.0, 0.0)
+        t_ego = time_to_reach(d_ego, scene.ego.speed, self.v_max)
+        clear_ego = time_to_reach(d_ego + scene.ego_length + 2.0, scene.ego.speed, self.v_max)
+        margin = cfg.yield_margin_s if must_yield else 0.0
+        if not (t_obj < clear_ego + margin and clear_obj > t_ego - margin):
+            return []
+        who = f"{obj.category.value} {obj.id}"
+        timing = f"reaches the conflict point in {t_obj:.1f} s, I would be there in {t_ego:.1f}-{clear_ego:.1f} s"
+        if route.in_junction or not must_yield:
+            # With the right of way, or already committed inside the junction, brake only for an imminent crash.
             if t_obj > 1.5:
                 return []
-            return [Bound(0.0, True, f"{obj.category.value} {obj.id} about to cross the path inside the "
-                                     "junction: stop", obj.id)]
-        line = (route.junction_distance or 0.0) - cfg.stop_line_margin_m
+            speed = self.stop_speed(d_ego - cfg.standstill_gap_m)
+            return [Bound(speed, True, f"{who} {timing} and is not stopping: brake, at most {speed:.1f} m/s", obj.id)]
+        line = jd - cfg.stop_line_margin_m
         # Already at the line: hold rather than creep into the conflict.
         speed = self.stop_speed(line) if line > cfg.standstill_gap_m else 0.0
-        who = "has the right of way" if must_yield else "is not stopping"
-        return [Bound(speed, True, f"{obj.category.value} {obj.id} {who} and reaches the conflict point in "
-                                   f"{t_obj:.1f} s (ego {t_ego:.1f} s): yield at the line, at most {speed:.1f} m/s",
-                      obj.id)]
+        return [Bound(speed, True, f"{who} has the right of way and {timing}: yield at the line, "
+                                   f"at most {speed:.1f} m/s", obj.id)]
 
     def _light_bounds(self, obj: CriticalObject, scene: SceneDescription) -> list[Bound]:
         v = scene.ego.speed
