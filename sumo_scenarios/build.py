@@ -272,36 +272,33 @@ def net_arterial_stop(d: Path, k):
 
 def net_multilane_merge(d: Path, k):
     # Two-direction multi-lane corridor (2-3 lanes) with on-ramps (lane gains), lane
-    # drops (3 -> 2) and signalised crossings with 2-lane cross streets.
-    nodes, edges = [], []
-    X = [0, 300, 450, 700, 1000, 1150, 1400, 1700]
-    for i, x in enumerate(X):
-        t = "traffic_light" if x in (700, 1400) else "priority"
-        nodes.append((f"m{i}", x, 0, t))
-    # cross streets at the two signals, on-ramps / off-ramps around
-    for x, tag in ((700, "A"), (1400, "B")):
-        nodes += [(f"c{tag}N", x, 250, "priority"), (f"c{tag}S", x, -250, "priority")]
-    nodes += [("r1", 150, -160, "priority"), ("r2", 900, 160, "priority"),
-              ("r3", 1000, -160, "priority"), ("r4", 1550, 160, "priority")]
+    # drops (3 -> 2) and two signalised crossings with 2-lane cross streets.  Long
+    # segments are split by plain nodes so that short routes (<300 m) through a signal exist.
+    X = [0, 300, 450, 580, 700, 820, 1000, 1150, 1280, 1400, 1520, 1700]
+    TLS = {4: "A", 9: "B"}
+    east = [2, 3, 2, 2, 2, 2, 3, 2, 2, 2, 2]   # lanes per segment X[i] -> X[i+1]
+    west = [2, 2, 2, 2, 2, 3, 2, 2, 3, 3, 2]   # lanes per segment X[i+1] -> X[i]
+    nodes = [(f"m{i}", x, 0, "traffic_light" if i in TLS else "priority") for i, x in enumerate(X)]
+    edges = []
 
-    def e(a, b, lanes, prio=5):
+    def e(a, b, lanes, prio):
         edges.append(dict(id=f"{a}_{b}", **{"from": a}, to=b, numLanes=lanes, speed=SPEED, priority=prio))
 
-    # eastbound lanes: 2 | ramp r1 joins -> 3 | drop -> 2 | signal | 3 (ramp r3 joins) | drop 2 | signal | 2
-    east = [2, 3, 2, 2, 3, 2, 2]
-    west = [2, 2, 3, 2, 2, 3, 2]   # westbound (indexed by the same segment), ramp r2/r4 joins
     for i in range(len(X) - 1):
         e(f"m{i}", f"m{i + 1}", east[i], 6)
         e(f"m{i + 1}", f"m{i}", west[i], 6)
-    # ramps: 1 lane, lower priority, merging onto the corridor
-    e("r1", "m1", 1, 2); e("m1", "r1", 1, 2)
-    e("r3", "m4", 1, 2); e("m4", "r3", 1, 2)
-    e("r2", "m4", 1, 2); e("m4", "r2", 1, 2)
-    e("r4", "m6", 1, 2); e("m6", "r4", 1, 2)
-    for x, tag, mi in ((700, "A", 3), (1400, "B", 6)):
-        for end in ("N", "S"):
-            e(f"c{tag}{end}", f"m{mi}", 2, 4)
-            e(f"m{mi}", f"c{tag}{end}", 2, 4)
+    # on-ramps (1 lane, lower priority): r1/r3 join eastbound, r2/r4 westbound
+    nodes += [("r1", 150, -160, "priority"), ("r3", 850, -160, "priority"),
+              ("r2", 1150, 160, "priority"), ("r4", 1650, 160, "priority")]
+    e("r1", "m1", 1, 2); e("r3", "m6", 1, 2); e("r2", "m6", 1, 2); e("r4", "m10", 1, 2)
+    e("m1", "r1", 1, 2); e("m6", "r3", 1, 2)   # off-ramps
+    for i, tag in TLS.items():
+        x = X[i]
+        for end, sgn in (("N", 1), ("S", -1)):
+            nodes += [(f"c{tag}{end}1", x, sgn * 120, "priority"), (f"c{tag}{end}", x, sgn * 300, "priority")]
+            for a, b in ((f"c{tag}{end}", f"c{tag}{end}1"), (f"c{tag}{end}1", f"m{i}")):
+                e(a, b, 2, 4)
+                e(b, a, 2, 4)
     netconvert_plain(d, nodes, edges, extra=["--tls.green.time", k["green"], "--tls.default-type", "static"])
 
 
@@ -317,22 +314,22 @@ def net_ped_crossings(d: Path, k):
 TOWNS = {
     "grid_signals": dict(
         kind="urban grid, signals", role="test", net=net_grid_signals, lanes=1, green=25,
-        period=0.6, persons=None, bikes=False, n_short=30, n_long=6, n_cand=90,
+        period=0.6, persons=None, bikes=False, n_short=30, n_long=6, n_cand=150,
         description="5x5 grid of 180 m blocks, one lane per direction, traffic lights at all "
                     "inner junctions, dense traffic with buses/trucks/motorcycles (test town)."),
     "random_urban": dict(
         kind="irregular urban", role="train", net=net_random_urban, green=25,
-        period=1.0, persons=None, bikes=False, n_short=15, n_long=5, n_cand=60,
+        period=0.7, persons=None, bikes=False, n_short=15, n_long=5, n_cand=100,
         description="netgenerate --rand irregular street network, traffic lights on the main "
                     "junctions (tls.guess), priority/right-before-left elsewhere."),
     "arterial_stop": dict(
         kind="arterial with stop signs", role="train", net=net_arterial_stop, green=25,
-        period=1.0, persons=None, bikes=False, n_short=15, n_long=5, n_cand=60,
+        period=1.0, persons=None, bikes=False, n_short=15, n_long=5, n_cand=100,
         description="1.9 km 2+2-lane arterial with side streets every 200 m controlled by stop signs "
                     "(priority_stop), all-way stops on the back streets, one signalised crossing."),
     "multilane_merge": dict(
         kind="multilane with merges", role="train", net=net_multilane_merge, green=25,
-        period=0.8, persons=None, bikes=False, n_short=15, n_long=5, n_cand=60,
+        period=0.8, persons=None, bikes=False, n_short=15, n_long=5, n_cand=100,
         description="2-3 lane corridor with on-ramps, lane drops (3->2) and two signalised "
                     "crossings with 2-lane cross streets."),
     "ped_crossings": dict(
@@ -377,14 +374,31 @@ def controlled(net, e1, e2):
 
 
 def candidate_routes(net, rng, lo, hi, need_control, n, max_tries=20000):
-    edges = [e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 30]
+    """Seeded sampling of (start, destination) edge pairs joined by sumolib's shortest path.
+
+    Destinations are drawn among the edges reachable from the start within `hi` metres of
+    driving (breadth-first over successors), so short pairs are not rare; the route is
+    the shortest path between them (hence always connected for vClass passenger).
+    """
+    edges = sorted((e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 30),
+                   key=lambda e: e.getID())
     seen, out = set(), []
     for _ in range(max_tries):
         if len(out) >= n:
             break
-        a, b = rng.choice(edges), rng.choice(edges)
-        if a == b:
+        a = rng.choice(edges)
+        reach, frontier = {}, [(a, 0.0)]
+        while frontier:
+            e, dist = frontier.pop()
+            for s in sorted(e.getOutgoing(), key=lambda x: x.getID()):
+                dd = dist + s.getLength()
+                if s.allows("passenger") and dd <= hi and dd < reach.get(s, 1e9):
+                    reach[s] = dd
+                    frontier.append((s, dd))
+        targets = sorted((e for e in reach if e != a), key=lambda e: e.getID())
+        if not targets:
             continue
+        b = rng.choice(targets)
         path, _ = net.getShortestPath(a, b, vClass="passenger")
         if not path:
             continue
@@ -396,6 +410,26 @@ def candidate_routes(net, rng, lo, hi, need_control, n, max_tries=20000):
             continue
         seen.add(ids)
         out.append((list(ids), length))
+    return out
+
+
+def long_routes(net, rng, lo, hi, n, max_tries=20000):
+    """Long routes: seeded random edge pairs whose shortest path is lo..hi metres."""
+    edges = sorted((e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 30),
+                   key=lambda e: e.getID())
+    seen, out = set(), []
+    for _ in range(max_tries):
+        if len(out) >= n:
+            break
+        a, b = rng.choice(edges), rng.choice(edges)
+        path, _ = net.getShortestPath(a, b, vClass="passenger") if a != b else (None, 0)
+        if not path:
+            continue
+        ids = tuple(e.getID() for e in path)
+        length = sum(e.getLength() for e in path)
+        if lo <= length <= hi and ids not in seen:
+            seen.add(ids)
+            out.append((list(ids), length))
     return out
 
 
@@ -536,7 +570,7 @@ def select_routes(name: str, d: Path, k: dict, jobs: int):
     work = d / "_cand"
     work.mkdir()
     shorts = candidate_routes(net, rng, 70, 300, True, k["n_cand"])
-    longs = candidate_routes(net, rng, 1000, 2500, True, k["n_long"] * 3)
+    longs = long_routes(net, rng, 1000, 2500, k["n_long"] * 3)
     cands = [("short", i, e, L) for i, (e, L) in enumerate(shorts)] + \
             [("long", i, e, L) for i, (e, L) in enumerate(longs)]
     tasks, meta = [], {}
@@ -559,7 +593,8 @@ def select_routes(name: str, d: Path, k: dict, jobs: int):
         ids = [c for c in meta if meta[c]["kind"] == kind]
         ok = [c for c in ids if by[c]["expert"]["clean"] and (by[c]["expert"]["slowed"] or kind == "long")]
         rng.shuffle(ok)
-        ok.sort(key=lambda c: 0 if (by[c]["always_ac"]["is"] < 1.0) else 1)  # stable: keeps shuffle inside groups
+        # stable sort: most always-ac infractions first (lowest infraction score), seeded order among ties
+        ok.sort(key=lambda c: round(by[c]["always_ac"]["is"], 3))
         chosen[kind] = ok[:need]
     summary = {}
     for kind in ("short", "long"):
@@ -643,9 +678,9 @@ def tls_program(d: Path, phases):
 def build_hazards():
     if HAZARDS_DIR.exists():
         shutil.rmtree(HAZARDS_DIR)
-    cross_flows = ('  <flow id="cross_ns" begin="0" end="600" period="4" departLane="best" departSpeed="max">\n'
+    cross_flows = ('  <flow id="cross_ns" begin="0" end="600" period="3" departLane="best" departSpeed="max">\n'
                    '    <route edges="NC CS"/>\n  </flow>\n'
-                   '  <flow id="cross_sn" begin="2" end="600" period="4" departLane="best" departSpeed="max">\n'
+                   '  <flow id="cross_sn" begin="2" end="600" period="3" departLane="best" departSpeed="max">\n'
                    '    <route edges="SC CN"/>\n  </flow>\n')
 
     def finish(name, traffic, ego_edges, ego_depart=1.0, additional=(), ego_lane="best"):
@@ -680,8 +715,8 @@ def build_hazards():
     d = HAZARDS_DIR / "ped_crossing"; d.mkdir(parents=True)
     hazard_straight(d, 1, length_a=250, length_b=200, sidewalks=True, crossing=True)
     finish("ped_crossing",
-           '  <person id="ped" depart="18" departPos="245">\n    <walk from="WM" to="MW" arrivalPos="240"/>\n  </person>\n'
-           '  <person id="ped2" depart="21" departPos="5">\n    <walk from="EM" to="ME" arrivalPos="10"/>\n  </person>\n',
+           '  <person id="ped" depart="27" departPos="247">\n    <walk from="WM" to="MW" arrivalPos="240"/>\n  </person>\n'
+           '  <person id="ped2" depart="29" departPos="197">\n    <walk from="EM" to="ME" arrivalPos="10"/>\n  </person>\n',
            "WM ME", ego_depart=1.0)
     # cyclist_right: slow cyclist (4 m/s) ahead in the ego's (single) lane.
     d = HAZARDS_DIR / "cyclist_right"; d.mkdir(parents=True)
@@ -696,15 +731,15 @@ def build_hazards():
     hazard_cross(d, "traffic_light")
     tls_program(d, [(50, "NS"), (3, "NSy"), (2, "r"), (25, "EW"), (3, "EWy"), (2, "r")])
     finish("red_light_cross", cross_flows, "WC CE", ego_depart=5.0, additional=["tls.add.xml"])
-    # stop_sign_cross: W-E is the minor road of a priority_stop junction, N-S traffic every 4 s.
+    # stop_sign_cross: W-E is the minor road of a priority_stop junction, N-S traffic every 9 s each way.
     d = HAZARDS_DIR / "stop_sign_cross"; d.mkdir(parents=True)
     hazard_cross(d, "priority_stop", major_ns=True)
-    finish("stop_sign_cross", cross_flows, "WC CE", ego_depart=5.0)
-    # yellow_dilemma: EW green until t=28 s (ego ~40 m before the line at 8.3 m/s), 3 s yellow.
+    finish("stop_sign_cross", cross_flows.replace('period="3"', 'period="9"'), "WC CE", ego_depart=5.0)
+    # yellow_dilemma: EW green until t=26 s (ego ~40 m before the line at 8.3 m/s), 3 s yellow.
     d = HAZARDS_DIR / "yellow_dilemma"; d.mkdir(parents=True)
     hazard_cross(d, "traffic_light")
-    tls_program(d, [(28, "EW"), (3, "EWy"), (2, "r"), (30, "NS"), (3, "NSy"), (2, "r")])
-    finish("yellow_dilemma", cross_flows.replace('begin="0"', 'begin="30"').replace('begin="2"', 'begin="32"'),
+    tls_program(d, [(26, "EW"), (3, "EWy"), (2, "r"), (30, "NS"), (3, "NSy"), (2, "r")])
+    finish("yellow_dilemma", cross_flows.replace('begin="0"', 'begin="28"').replace('begin="2"', 'begin="30"'),
            "WC CE", ego_depart=0.0, additional=["tls.add.xml"])
     fix_route_order()
 
@@ -734,14 +769,31 @@ def hazard_check():
 
 # --------------------------------------------------------------------------- verification
 def verify(paths):
-    """Every .sumocfg must run in plain `sumo -c` and contain the ego."""
+    """Every .sumocfg must run in plain `sumo -c --end 200` without errors and the ego
+    must have departed by then (checked in the vehroute output incl. unfinished vehicles)."""
     bad = []
+    tmp = Path(tempfile.mkdtemp())
     for cfg in paths:
-        r = subprocess.run([BIN / "sumo", "-c", cfg, "--end", "200", "--no-step-log", "--vehroute-output",
-                            os.devnull], capture_output=True, text=True)
-        if r.returncode != 0 or "Error" in r.stderr:
-            bad.append((cfg, r.stderr[-300:]))
+        out = tmp / "vr.xml"
+        r = subprocess.run([str(BIN / "sumo"), "-c", str(cfg), "--end", "200", "--no-step-log",
+                            "--vehroute-output", str(out), "--vehroute-output.write-unfinished"],
+                           capture_output=True, text=True)
+        ego = out.exists() and 'id="ego"' in out.read_text()
+        if r.returncode != 0 or "Error" in r.stderr or not ego:
+            bad.append((cfg, f"rc={r.returncode} ego={ego} " + r.stderr[-300:]))
+    shutil.rmtree(tmp)
     return bad
+
+
+def teleport_check(town: str, end=900):
+    """Background alone for `end` s: number of jam teleports (must stay ~0, no gridlock)."""
+    d = TOWNS_DIR / town
+    r = run([BIN / "sumo", "-n", d / "net.net.xml", "-r", d / "background.rou.xml", "--end", end,
+             "--no-step-log", "true", "--duration-log.statistics", "true",
+             *[x for kv in SIM_OPTIONS.items() for x in ("--" + kv[0], kv[1])]])
+    m = re.search(r"Teleports: (\d+)", r.stdout + r.stderr)
+    run_ = re.search(r"Running: (\d+)", r.stdout + r.stderr)
+    return int(m.group(1)) if m else 0, int(run_.group(1)) if run_ else -1  # no line = 0
 
 
 def main():
@@ -763,6 +815,18 @@ def main():
         print(f"{t:16s} {TOWNS[t]['role']:5s} {len(sh):4d} {len(lg):4d} {m(sh, 'expert_ds'):6.1f} {m(sh, 'aa_ds'):6.1f} "
               f"{m(sh, 'aa_veh'):6.2f} {m(sh, 'aa_ped'):6.2f} {m(sh, 'aa_red'):6.2f} {m(sh, 'aa_stop'):6.2f}"
               f"  long {m(lg, 'expert_ds'):.1f}/{m(lg, 'aa_ds'):.1f}  [{s['build_s']} s]")
+    for t in towns:
+        tp, running = teleport_check(t)
+        print(f"{t:16s} background only, 900 s: teleports={tp} running vehicles at 900 s={running}")
+    if not a.only and not a.skip_hazards:
+        for r in hazard_check():
+            print(f"hazard {r['id']:16s} {r['driver']:9s} completed={r['completed']} slowed={r['slowed']} "
+                  f"veh={r['veh']} ped={r['ped']} red={r['red']} stop={r['stop']} DS={r['ds']:.0f}")
+    cfgs = sorted(HERE.glob("towns/*/*/*.sumocfg")) + sorted(HAZARDS_DIR.glob("*/*.sumocfg"))
+    bad = verify(cfgs)
+    print(f"verified {len(cfgs)} .sumocfg files with plain sumo: {len(bad)} failed")
+    for cfg, err in bad:
+        print("  FAILED", cfg, err)
     print(f"total build time {time.time() - t0:.0f} s")
 
 

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="117.2" departLane="best" departSpeed="0">
-    <route edges="E3E4 E4D4 D4C4 C4B4 B4A4 A4A3 A3A2 A2A1 A1A0 A0left0"/>
+  <vehicle id="ego" type="ego_type" depart="120.2" departLane="best" departSpeed="0">
+    <route edges="right0E0 E0D0 D0C0 C0B0 B0B1 B1B2 B2B3 B3B4 B4top1"/>
   </vehicle>
 </routes>

@@ -1,0 +1,6 @@
+<routes>
+  <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
+  <vehicle id="ego" type="ego_type" depart="130.2" departLane="best" departSpeed="0">
+    <route edges="a5_a6 a6_n6 n6_n5 n5_n4 n4_n3 n3_a3"/>
+  </vehicle>
+</routes>

@@ -1,0 +1,6 @@
+<routes>
+  <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
+  <vehicle id="ego" type="ego_type" depart="112.4" departLane="best" departSpeed="0">
+    <route edges="-1610 -1472 -1105 -927 -701 -422 -17 5 -280 782 1454 -1488 -1449"/>
+  </vehicle>
+</routes>
