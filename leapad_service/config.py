@@ -57,6 +57,11 @@ class PerceptionSettings(BaseModel):
     vehicle_ego_lane_m: float = Field(60.0, gt=0, description="...or this close in the ego lane [m]")
     pedestrian_m: float = Field(40.0, gt=0, description="pedestrians this close are critical [m]")
     signal_range_m: float = Field(60.0, gt=0, description="traffic lights and stop signs this close are reported [m]")
+    junction_conflict_m: float = Field(
+        50.0, ge=0,
+        description="beyond the paper's rules: moving cross or oncoming traffic this close while the ego is this "
+                    "close to a junction is critical too (a left turn needs it); 0 = the paper's rules only [m]",
+    )
     noise: NoiseSettings = NoiseSettings()
 
 

@@ -297,6 +297,7 @@ class CaseResult(BaseModel):
     sim_time_s: float = 0.0
     wall_time_s: float = 0.0
     decisions: int = 0
+    fallbacks: int = Field(0, description="decisions a fallback answered (e.g. an LLM reply that stayed unparsable)")
     decision_latency_ms_mean: float = 0.0
     decision_latency_ms_p99: float = 0.0
 

@@ -20,8 +20,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
-import multiprocessing as mp
 import os
 import random
 import re
@@ -43,9 +41,7 @@ BIN = SUMO_HOME / "bin"
 RANDOM_TRIPS = SUMO_HOME / "tools" / "randomTrips.py"
 
 SPEED = 13.89          # road speed limit in all towns (50 km/h)
-EGO_VMAX = 8.3         # ego capped by its vType
-EGO_ACCEL = 2.6
-DT = 0.1
+EXPERT, NAIVE = "sumo", "always-ac"  # the reference agents the selection runs (leapad_service's own loop)
 DEMAND_END = 1800      # background demand horizon (s); long episodes fit inside
 
 # Options every scenario runs with (also written into each .sumocfg so that a plain
@@ -434,132 +430,43 @@ def long_routes(net, rng, lo, hi, n, max_tries=20000):
 
 
 # --------------------------------------------------------------------------- episode simulation
-_started = False
+def score_candidates(cfgs: list[Path], jobs: int) -> dict[str, dict[str, object]]:
+    """Run every case with the benchmark's own closed loop and scoring (leapad_service), once with the
+    ``sumo`` expert and once with ``always-ac``; returns {case stem: {agent: TaskOutput}}."""
+    from leapad_service.config import Settings
+    from leapad_service.sim.runner import EpisodeTask, run_tasks
+
+    settings = Settings().model_dump()
+    tasks = [EpisodeTask(case=str(c), agent=agent, seed=SEED, settings=settings)
+             for c in cfgs for agent in (EXPERT, NAIVE)]
+    out: dict[str, dict[str, object]] = {}
+    run_tasks(tasks, jobs, lambda o: out.setdefault(Path(o.result.case).stem, {}).__setitem__(o.result.agent, o))
+    return out
 
 
-def _sumo_args(cfg: Path):
-    return ["-c", str(cfg), "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true"]
+def is_clean(output) -> bool:
+    """Scored, completed and without any infraction."""
+    r = output.result
+    return r.status.value == "scored" and r.end_reason.value == "completed" and not r.infractions
 
 
-def simulate(task):
-    """Run one episode of `driver` ('expert' or 'always_ac') on the given sumocfg.
-
-    Returns a dict with completion, infractions and the slow-down flag.  One libsumo
-    simulation per worker process; libsumo.load restarts it between episodes.
-    """
-    global _started
-    import libsumo as ls
-    cfg, driver, route_len = task["cfg"], task["driver"], task["length"]
-    args = _sumo_args(Path(cfg))
-    if _started:
-        ls.load(args)
-    else:
-        ls.start(["sumo"] + args)
-        _started = True
-    timeout = 300.0 + route_len / (0.1 * SPEED)
-    res = dict(completed=False, ped=0, veh=0, red=0, stop=0, slowed=False, rc=0.0, teleported=False,
-               blocked=False, time=0.0)
-    t_dep = None
-    last_hit = {}
-    prev_lane, prev_tls, prev_link = None, None, None
-    stop_min_v = 1e9
-    vmax_seen, still_since, dist = 0.0, None, 0.0
-    while True:
-        ls.simulationStep()
-        t = ls.simulation.getTime()
-        if t_dep is None:
-            if "ego" in ls.simulation.getDepartedIDList():
-                t_dep = t
-                if driver == "always_ac":
-                    ls.vehicle.setSpeedMode("ego", 32)
-                    ls.vehicle.setLaneChangeMode("ego", 0)
-            elif t > 900:
-                res["blocked"] = True  # could not even be inserted
-                break
-            continue
-        if "ego" in ls.simulation.getArrivedIDList():
-            res["completed"] = "ego" not in ls.simulation.getStartingTeleportIDList()
-            dist = route_len
-            break
-        if "ego" in ls.simulation.getStartingTeleportIDList():
-            res["teleported"] = True
-        if "ego" not in ls.vehicle.getIDList():
-            break
-        v = ls.vehicle.getSpeed("ego")
-        dist = ls.vehicle.getDistance("ego")
-        lane = ls.vehicle.getLaneID("ego")
-        # --- collisions involving the ego, one per other actor per 5 s, none while ego stands
-        persons = None
-        for c in ls.simulation.getCollisions():
-            if "ego" not in (c.collider, c.victim):
-                continue
-            other = c.victim if c.collider == "ego" else c.collider
-            if v < 0.1 or t - last_hit.get(other, -1e9) < 5.0:
-                continue
-            last_hit[other] = t
-            if persons is None:
-                persons = set(ls.person.getIDList())
-            if other in persons or c.victimType == "DEFAULT_PEDTYPE" or c.colliderType == "DEFAULT_PEDTYPE":
-                res["ped"] += 1
-            else:
-                res["veh"] += 1
-        # --- red light / stop sign when leaving a normal lane into the junction
-        if prev_lane and not prev_lane.startswith(":") and lane.startswith(":"):
-            if prev_tls and prev_tls[3] in "rR":
-                res["red"] += 1
-            if prev_link in ("s", "w") and stop_min_v > 0.1:
-                res["stop"] += 1
-        if not lane.startswith(":"):
-            if lane != prev_lane:
-                stop_min_v = 1e9
-            tl = ls.vehicle.getNextTLS("ego")
-            rem = ls.lane.getLength(lane) - ls.vehicle.getLanePosition("ego")
-            prev_tls = tl[0] if tl and tl[0][2] <= rem + 0.5 else None
-            links = ls.vehicle.getNextLinks("ego")
-            prev_link = links[0][5] if links else None
-            if rem <= 4.0:
-                stop_min_v = min(stop_min_v, v)
-        prev_lane = lane
-        # --- slow-down flag: below 1 m/s after having exceeded 5 m/s
-        vmax_seen = max(vmax_seen, v)
-        if vmax_seen > 5.0 and v < 1.0:
-            res["slowed"] = True
-        # --- blocked / timeout
-        if v < 0.1:
-            still_since = t if still_since is None else still_since
-            if t - still_since >= 180:
-                res["blocked"] = True
-                break
-        else:
-            still_since = None
-        if t - t_dep > timeout:
-            break
-        # --- the naive driver: full throttle, follow the route's lanes
-        if driver == "always_ac":
-            ls.vehicle.setSpeed("ego", min(v + EGO_ACCEL * DT, EGO_VMAX))
-            if not lane.startswith(":"):
-                for bl in ls.vehicle.getBestLanes("ego"):
-                    if bl[0] == lane:
-                        if bl[3] != 0:  # offset to the best lane (sign = direction)
-                            ls.vehicle.changeLaneRelative("ego", int(math.copysign(1, bl[3])), 1.0)
-                        break
-    res["time"] = round((t - t_dep) if t_dep else 0.0, 1)
-    res["rc"] = 100.0 if res["completed"] else min(100.0, 100.0 * dist / max(route_len, 1.0))
-    res["is"] = (0.5 ** res["ped"]) * (0.6 ** res["veh"]) * (0.7 ** res["red"]) * (0.8 ** res["stop"])
-    res["ds"] = res["rc"] * res["is"]
-    res["clean"] = (res["completed"] and res["ped"] + res["veh"] + res["red"] + res["stop"] == 0
-                    and not res["teleported"])
-    res["id"] = task["id"]
-    res["driver"] = driver
-    return res
+def slowed_down(output) -> bool:
+    """Whether the driver had to slow down for something: below 1 m/s after first exceeding 5 m/s."""
+    fast = False
+    for frame in output.frames:
+        fast = fast or frame.speed > 5.0
+        if fast and frame.speed < 1.0:
+            return True
+    return False
 
 
-def run_pool(tasks, jobs):
-    if jobs <= 1:
-        return [simulate(t) for t in tasks]
-    ctx = mp.get_context("spawn")
-    with ctx.Pool(jobs, maxtasksperchild=40) as pool:
-        return pool.map(simulate, tasks, chunksize=1)
+def infraction_counts(output) -> dict[str, int]:
+    """Infractions of one episode by kind (veh, ped, red, stop)."""
+    names = {"collision_vehicle": "veh", "collision_pedestrian": "ped", "red_light": "red", "stop_sign": "stop"}
+    counts = dict.fromkeys(names.values(), 0)
+    for inf in output.result.infractions:
+        counts[names.get(inf.type.value, "veh")] += 1
+    return counts
 
 
 # --------------------------------------------------------------------------- selection
@@ -573,28 +480,24 @@ def select_routes(name: str, d: Path, k: dict, jobs: int):
     longs = long_routes(net, rng, 1000, 2500, k["n_long"] * 3)
     cands = [("short", i, e, L) for i, (e, L) in enumerate(shorts)] + \
             [("long", i, e, L) for i, (e, L) in enumerate(longs)]
-    tasks, meta = [], {}
+    cfgs, meta = [], {}
     for kind, i, edges, L in cands:
         cid = f"{kind}{i:03d}"
         dep = round(rng.uniform(*WARMUP), 1)
         write(work / f"{cid}.ego.rou.xml", ego_route_xml(edges, dep))
         write(work / f"{cid}.sumocfg", sumocfg_xml("../net.net.xml", ["../background.rou.xml", f"{cid}.ego.rou.xml"]))
         meta[cid] = dict(kind=kind, edges=edges, length=L, depart=dep)
-        for drv in ("expert", "always_ac"):
-            tasks.append(dict(cfg=str(work / f"{cid}.sumocfg"), driver=drv, length=L, id=cid))
-    results = run_pool(tasks, jobs)
-    by = {}
-    for r in results:
-        by.setdefault(r["id"], {})[r["driver"]] = r
+        cfgs.append(work / f"{cid}.sumocfg")
+    by = score_candidates(cfgs, jobs)
     # Selection rule: expert clean and (short routes) forced to slow down; prefer
     # routes where always-ac commits an infraction (seeded-random order within groups).
     chosen = {"short": [], "long": []}
     for kind, need in (("short", k["n_short"]), ("long", k["n_long"])):
         ids = [c for c in meta if meta[c]["kind"] == kind]
-        ok = [c for c in ids if by[c]["expert"]["clean"] and (by[c]["expert"]["slowed"] or kind == "long")]
+        ok = [c for c in ids if is_clean(by[c][EXPERT]) and (slowed_down(by[c][EXPERT]) or kind == "long")]
         rng.shuffle(ok)
-        # stable sort: most always-ac infractions first (lowest infraction score), seeded order among ties
-        ok.sort(key=lambda c: round(by[c]["always_ac"]["is"], 3))
+        # stable sort: lowest always-ac DS first, seeded order among ties
+        ok.sort(key=lambda c: round(by[c][NAIVE].result.ds, 3))
         chosen[kind] = ok[:need]
     summary = {}
     for kind in ("short", "long"):
@@ -605,12 +508,13 @@ def select_routes(name: str, d: Path, k: dict, jobs: int):
             m = meta[cid]
             write(kd / f"{n:02d}.ego.rou.xml", ego_route_xml(m["edges"], m["depart"]))
             write(kd / f"{n:02d}.sumocfg", sumocfg_xml("../net.net.xml", ["../background.rou.xml", f"{n:02d}.ego.rou.xml"]))
-            e, a = by[cid]["expert"], by[cid]["always_ac"]
+            e, a = by[cid][EXPERT].result, by[cid][NAIVE]
+            counts = infraction_counts(a)
             rows.append(dict(route=f"{kind}/{n:02d}", length=round(m["length"], 1), depart=m["depart"],
-                             expert_ds=round(e["ds"], 1), aa_ds=round(a["ds"], 1),
-                             aa_veh=a["veh"], aa_ped=a["ped"], aa_red=a["red"], aa_stop=a["stop"]))
+                             expert_ds=round(e.ds, 1), aa_ds=round(a.result.ds, 1),
+                             **{f"aa_{k}": v for k, v in counts.items()}))
         summary[kind] = rows
-        n_ok = sum(1 for c in meta if meta[c]["kind"] == kind and by[c]["expert"]["clean"])
+        n_ok = sum(1 for c in meta if meta[c]["kind"] == kind and is_clean(by[c][EXPERT]))
         summary[kind + "_candidates"] = dict(total=sum(1 for c in meta if meta[c]["kind"] == kind),
                                              expert_clean=n_ok)
     shutil.rmtree(work)
@@ -709,14 +613,19 @@ def build_hazards():
            '  <vType id="cutter_t" vClass="passenger" accel="3.0" decel="4.5" maxSpeed="10" sigma="0" '
            'lcAssertive="5" lcCooperative="0" lcSpeedGain="0"/>\n'
            '  <vehicle id="cutter" type="cutter_t" depart="1" departLane="1" departPos="5" departSpeed="0">\n'
-           '    <route edges="WM ME"/>\n    <stop lane="ME_0" endPos="60" duration="2"/>\n  </vehicle>\n',
+           '    <route edges="WM ME"/>\n    <stop lane="ME_0" endPos="60" duration="20"/>\n  </vehicle>\n',
            "WM ME", ego_depart=1.0, ego_lane="0")
-    # ped_crossing: zebra crossing at M; a pedestrian steps onto it while the ego approaches.
+    # ped_crossing: zebra crossing at M; careless pedestrians (they ignore approaching cars) keep stepping
+    # onto it from both sides, so whenever the ego arrives someone is on the crossing.
     d = HAZARDS_DIR / "ped_crossing"; d.mkdir(parents=True)
     hazard_straight(d, 1, length_a=250, length_b=200, sidewalks=True, crossing=True)
     finish("ped_crossing",
-           '  <person id="ped" depart="27" departPos="247">\n    <walk from="WM" to="MW" arrivalPos="240"/>\n  </person>\n'
-           '  <person id="ped2" depart="29" departPos="197">\n    <walk from="EM" to="ME" arrivalPos="10"/>\n  </person>\n',
+           '  <vType id="careless_ped" vClass="pedestrian" maxSpeed="0.8" jmIgnoreFoeProb="1" '
+           'jmIgnoreFoeSpeed="100" jmCrossingGap="0"/>\n'
+           '  <personFlow id="ped" type="careless_ped" begin="10" end="120" period="5" departPos="247">\n'
+           '    <walk from="WM" to="MW" arrivalPos="240"/>\n  </personFlow>\n'
+           '  <personFlow id="ped2" type="careless_ped" begin="12" end="120" period="5" departPos="197">\n'
+           '    <walk from="EM" to="ME" arrivalPos="10"/>\n  </personFlow>\n',
            "WM ME", ego_depart=1.0)
     # cyclist_right: slow cyclist (4 m/s) ahead in the ego's (single) lane.
     d = HAZARDS_DIR / "cyclist_right"; d.mkdir(parents=True)
@@ -758,13 +667,9 @@ def fix_route_order():
         ET.ElementTree(new).write(f, encoding="UTF-8", xml_declaration=True)
 
 
-def hazard_check():
+def hazard_check(jobs: int):
     """Expert vs always-ac on each hazard (report only)."""
-    tasks = []
-    for cfg in sorted(HAZARDS_DIR.glob("*/*.sumocfg")):
-        for drv in ("expert", "always_ac"):
-            tasks.append(dict(cfg=str(cfg), driver=drv, length=600, id=cfg.stem))
-    return run_pool(tasks, 2)
+    return score_candidates(sorted(HAZARDS_DIR.glob("*/*.sumocfg")), jobs)
 
 
 # --------------------------------------------------------------------------- verification
@@ -800,10 +705,11 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--only", choices=list(TOWNS), help="rebuild a single town")
     ap.add_argument("--skip-hazards", action="store_true")
+    ap.add_argument("--hazards-only", action="store_true", help="rebuild only the hazard cases")
     ap.add_argument("--jobs", type=int, default=max(1, min(4, os.cpu_count() or 1)))
     a = ap.parse_args()
     t0 = time.time()
-    towns = [a.only] if a.only else list(TOWNS)
+    towns = [] if a.hazards_only else [a.only] if a.only else list(TOWNS)
     stats = {t: build_town(t, a.jobs) for t in towns}
     if not a.only and not a.skip_hazards:
         build_hazards()
@@ -819,9 +725,10 @@ def main():
         tp, running = teleport_check(t)
         print(f"{t:16s} background only, 900 s: teleports={tp} running vehicles at 900 s={running}")
     if not a.only and not a.skip_hazards:
-        for r in hazard_check():
-            print(f"hazard {r['id']:16s} {r['driver']:9s} completed={r['completed']} slowed={r['slowed']} "
-                  f"veh={r['veh']} ped={r['ped']} red={r['red']} stop={r['stop']} DS={r['ds']:.0f}")
+        for name, outs in sorted(hazard_check(a.jobs).items()):
+            for agent, o in outs.items():
+                print(f"hazard {name:16s} {agent:9s} end={o.result.end_reason.value} slowed={slowed_down(o)} "
+                      f"{infraction_counts(o)} DS={o.result.ds:.0f}")
     cfgs = sorted(HERE.glob("towns/*/*/*.sumocfg")) + sorted(HAZARDS_DIR.glob("*/*.sumocfg"))
     bad = verify(cfgs)
     print(f"verified {len(cfgs)} .sumocfg files with plain sumo: {len(bad)} failed")

@@ -41,6 +41,8 @@ def test_no_collision_counted_while_ego_stands():
     k = keeper()
     k.update(facts(1.0, speed=0.05, contacts=(CAR,)))
     assert k.infractions == []
+    k.update(facts(7.0, speed=1.0, contacts=(CAR,)))  # a new contact while moving
+    assert len(k.infractions) == 1
 
 
 def test_red_light_when_entering_junction_on_red_only():

@@ -136,9 +136,9 @@ class SceneBuilder:
         if distance > self.cfg.range_m or abs(bearing_deg(fwd, left)) > self.cfg.field_of_view_deg / 2.0:
             return None
         lane = lane_relation(obj, rel, left, ego, perception.route)
-        if not self._is_critical(obj.category, lane, distance, fwd):
-            return None
         vf, vl = velocity_local(obj.speed, rel)
+        if not self._is_critical(obj, lane, distance, fwd, left, vf, vl, perception.route):
+            return None
         gap = closing = ttc = None
         on_route = obj.route_distance is not None and obj.route_distance > 0
         if on_route:
@@ -167,12 +167,25 @@ class SceneBuilder:
         crit.reasoning = object_reasoning(crit, lateral_speed=vl, route=perception.route)
         return crit
 
-    def _is_critical(self, category: ObjectCategory, lane: LaneRelation, distance: float, fwd: float) -> bool:
-        if category in _VULNERABLE:
-            return distance <= self.cfg.pedestrian_m
-        if distance <= self.cfg.vehicle_near_m:
+    def _is_critical(
+        self, obj: PerceivedObject, lane: LaneRelation, distance: float, fwd: float, left: float, vf: float,
+        vl: float, route: RouteContext,
+    ) -> bool:
+        cfg = self.cfg
+        if obj.category in _VULNERABLE:
+            return distance <= cfg.pedestrian_m
+        if distance <= cfg.vehicle_near_m:
             return True
-        return lane is LaneRelation.EGO_LANE and fwd > 0 and distance <= self.cfg.vehicle_ego_lane_m
+        if lane is LaneRelation.EGO_LANE and fwd > 0 and distance <= cfg.vehicle_ego_lane_m:
+            return True
+        near_junction = route.in_junction or (
+            route.junction_distance is not None and route.junction_distance <= cfg.junction_conflict_m
+        )
+        if not near_junction or distance > cfg.junction_conflict_m or obj.speed < STOPPED_SPEED:
+            return False
+        if lane is LaneRelation.OPPOSITE:
+            return fwd > 0 and vf < 0
+        return lane is LaneRelation.CROSSING and left * vl < 0  # heading for the ego's path
 
     @staticmethod
     def _motion(speed: float, rel: float, fwd: float, left: float, dvf: float, dvl: float) -> Motion:

@@ -98,7 +98,8 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
         ds=round(scorer.driving_score, 4), rc=round(scorer.rc, 4), is_=round(scorer.infraction_score * 100.0, 4),
         infractions=scorer.infractions, route_length_m=round(route_length, 2),
         sim_time_s=round(world.time() - setup.time, 2), wall_time_s=round(time.perf_counter() - wall0, 3),
-        decisions=len(frames), decision_latency_ms_mean=round(float(lat.mean()), 4),
+        decisions=len(frames), fallbacks=sum(1 for f in frames if f.fallback),
+        decision_latency_ms_mean=round(float(lat.mean()), 4),
         decision_latency_ms_p99=round(float(np.percentile(lat, 99)), 4),
     )
     return EpisodeOutput(result=result, frames=frames, steps=world.step_count - first_step, loop_wall_s=loop_wall)

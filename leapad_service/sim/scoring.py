@@ -142,7 +142,9 @@ class ScoreKeeper:
         out = []
         for c in facts.contacts:
             last = self._last_contact.get(c.other_id)
-            # A continuing contact refreshes the window, so one long overlap is one collision.
+            # A continuing contact refreshes the window, so one long overlap is one collision: with
+            # collision.action warn SUMO keeps reporting a car the ego drove through until one of them
+            # leaves the lane, which in CARLA's physics would be a single crash.
             self._last_contact[c.other_id] = facts.time
             if last is not None and facts.time - last <= self.cfg.collision_repeat_s:
                 continue

@@ -100,6 +100,7 @@ class SumoWorld:
         self._lanes: dict[str, tuple[float, float]] = {}
         self._lane_kinds: dict[str, LaneKind] = {}
         self._person_sizes: dict[str, tuple[float, float]] = {}
+        self._junction_link: tuple[Manoeuvre, str] = (Manoeuvre.STRAIGHT, "")
         self._kinds: dict[str, ActorKind] = {}
         self._route: RouteGeometry | None = None
         self._state: dict[int, object] = {}
@@ -385,6 +386,11 @@ class SumoWorld:
             line += via_length + self._lane(approached)[0]
         if not links:
             route.manoeuvre = Manoeuvre.ARRIVE
+        if internal:
+            # Inside a junction the links ahead belong to the next one: keep this junction's manoeuvre.
+            route.manoeuvre, route.link_state = self._junction_link
+        else:
+            self._junction_link = (route.manoeuvre, route.link_state)
         return route, offsets, stop_signs
 
     def observe(self, facts: StepFacts, target_speed: float, perceives: bool = False) -> Observation:

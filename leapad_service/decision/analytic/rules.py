@@ -31,6 +31,7 @@ YIELD_STATES = frozenset("m=swg")
 STANDING = 0.1  # [m/s] a full stop, as the scoring counts it
 CUT_IN_LATERAL_SPEED = 0.3  # [m/s]
 CUT_IN_RANGE_M = 25.0
+IMMINENT_S = 3.0  # [s] horizon of the constant-velocity collision prediction
 
 
 @dataclass(frozen=True)
@@ -105,17 +106,52 @@ class RuleReasoner:
         vf, vl = velocity_local(obj.speed, box.heading)
         if obj.category is ObjectCategory.PEDESTRIAN:
             return self._pedestrian_bounds(obj, scene, vl)
-        if obj.gap is not None and ahead:
-            return self._leader(obj, obj.gap, max(vf, 0.0), cfg.standstill_gap_m)
+        if obj.gap is not None and ahead and obj.lane is not LaneRelation.OPPOSITE:
+            # closing_speed is measured along the ego's path, so it also holds for a leader in a bend.
+            return self._leader(obj, obj.gap, max(scene.ego.speed - obj.closing_speed, 0.0), cfg.standstill_gap_m)
         if obj.lane in (LaneRelation.LEFT, LaneRelation.RIGHT) and ahead and box.x < CUT_IN_RANGE_M:
             towards = -vl if box.y > 0 else vl
             if towards > CUT_IN_LATERAL_SPEED:
                 extent = box.length / 2.0
                 gap = max(box.x - extent - scene.ego_length / 2.0, 0.0)
                 return self._leader(obj, gap, max(vf, 0.0), cfg.standstill_gap_m)
+        bounds = []
         if obj.lane in (LaneRelation.CROSSING, LaneRelation.OPPOSITE) and obj.motion is not Motion.STOPPED:
-            return self._conflict_bounds(obj, scene, vf, vl)
-        return []
+            bounds += self._conflict_bounds(obj, scene, vf, vl)
+            bounds += self._all_way_bounds(obj, scene)
+        if obj.motion is not Motion.STOPPED:
+            bounds += self._imminent_bounds(obj, scene, vf, vl)
+        return bounds
+
+    def _all_way_bounds(self, obj: CriticalObject, scene: SceneDescription) -> list[Bound]:
+        """All-way stop: first come, first served; whoever is already moving through goes first."""
+        route = scene.route
+        if route.link_state != "w" or route.in_junction or route.junction_distance is None:
+            return []
+        if route.junction_distance > self.stop_zone_m + self.cfg.standstill_gap_m or obj.speed < 0.5:
+            return []
+        if obj.motion is Motion.RECEDING or obj.distance > self.cfg.cross_traffic_range_m / 2.0:
+            return []
+        return [Bound(0.0, True, f"all-way stop: {obj.category.value} {obj.id} is already moving through the "
+                                 "intersection, let it go first", obj.id)]
+
+    def _imminent_bounds(self, obj: CriticalObject, scene: SceneDescription, vf: float, vl: float) -> list[Bound]:
+        """Constant-velocity prediction: will this object's footprint meet the ego's ahead within seconds?"""
+        box, ego = obj.box, scene.ego
+        rvx, rvy = vf - ego.speed, vl
+        rv2 = rvx * rvx + rvy * rvy
+        if rv2 < 0.25:
+            return []
+        t_star = -(box.x * rvx + box.y * rvy) / rv2
+        if not 0.0 < t_star < IMMINENT_S:
+            return []
+        cx, cy = box.x + rvx * t_star, box.y + rvy * t_star
+        meets = abs(cx) < (scene.ego_length + box.length) / 2.0 + 0.5 and abs(cy) < (scene.ego_width + box.width) / 2.0 + 0.3
+        if not meets or box.x + vf * t_star <= scene.ego_length / 2.0 - 1.0:
+            return []  # no contact, or the contact point is not ahead of the ego: braking would not help
+        speed = 0.0 if t_star < 1.5 else self.stop_speed(max(box.x - box.length / 2.0 - scene.ego_length, 0.0))
+        return [Bound(speed, True, f"{obj.category.value} {obj.id} will cut across my path in {t_star:.1f} s: "
+                                   f"brake, at most {speed:.1f} m/s", obj.id)]
 
     def _pedestrian_bounds(self, obj: CriticalObject, scene: SceneDescription, vl: float) -> list[Bound]:
         box = obj.box
@@ -126,10 +162,15 @@ class RuleReasoner:
         # Where the pedestrian will be when the ego gets there: in the path now, or walking into it.
         t_ego = box.x / max(scene.ego.speed, 1.0)
         y_then = box.y + vl * min(t_ego, 6.0)
-        in_path_now = abs(box.y) <= half_path
-        crosses = (box.y > 0 > y_then - half_path and vl < 0) or (box.y < 0 < y_then + half_path and vl > 0)
-        on_crossing = obj.lane is LaneRelation.CROSSING and box.x <= reach + 25.0 and abs(box.y) < 12.0
-        if in_path_now or crosses or (on_crossing and obj.motion is not Motion.STOPPED and abs(box.y) < 6.0):
+        on_sidewalk = obj.lane is LaneRelation.SIDEWALK
+        # Someone standing on the sidewalk is off the road, however close to the ego's (straight-line) path.
+        in_path_now = abs(box.y) <= half_path and not on_sidewalk
+        walking = obj.speed > 0.5
+        crosses = walking and (
+            (box.y > 0 > y_then - half_path and vl < 0) or (box.y < 0 < y_then + half_path and vl > 0)
+        )
+        on_crossing = obj.lane is LaneRelation.CROSSING and box.x <= reach + 25.0 and abs(box.y) < 6.0
+        if in_path_now or crosses or (on_crossing and walking):
             gap = max(box.x - scene.ego_length / 2.0 - self.cfg.pedestrian_gap_m, 0.0)
             speed = self.stop_speed(gap)
             return [Bound(speed, True, f"pedestrian {obj.id} in or entering the path {box.x:.1f} m ahead: "
