@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="108.6" departLane="best" departSpeed="0">
-    <route edges="a5_n5 n5_n4 n4_a4 a4_s4 s4_s3 s3_a3"/>
+  <vehicle id="ego" type="ego_type" depart="120.6" departLane="best" departSpeed="0">
+    <route edges="n1_n2 n2_n3 n3_n4 n4_n5 n5_n6 n6_n7 n7_n8 n8_a8"/>
   </vehicle>
 </routes>

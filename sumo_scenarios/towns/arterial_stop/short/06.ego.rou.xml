@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="105.9" departLane="best" departSpeed="0">
-    <route edges="a6_s6 s6_ss6"/>
+  <vehicle id="ego" type="ego_type" depart="101.7" departLane="best" departSpeed="0">
+    <route edges="nn3_n3 n3_a3"/>
   </vehicle>
 </routes>

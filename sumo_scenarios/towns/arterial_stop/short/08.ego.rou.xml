@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="127.4" departLane="best" departSpeed="0">
-    <route edges="nn1_n1 n1_a1"/>
+  <vehicle id="ego" type="ego_type" depart="123.8" departLane="best" departSpeed="0">
+    <route edges="s3_s2 s2_ss2"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="120.3" departLane="best" departSpeed="0">
-    <route edges="B4A4 A4A3 A3A2 A2A1 A1A0 A0B0 B0C0 C0C1"/>
+  <vehicle id="ego" type="ego_type" depart="132.4" departLane="best" departSpeed="0">
+    <route edges="E4D4 D4C4 C4B4 B4B3 B3B2 B2B1 B1A1"/>
   </vehicle>
 </routes>

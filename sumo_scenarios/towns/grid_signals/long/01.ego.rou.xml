@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="99.5" departLane="best" departSpeed="0">
-    <route edges="B3A3 A3A2 A2B2 B2B3 B3C3 C3D3 D3E3 E3right3"/>
+  <vehicle id="ego" type="ego_type" depart="137.6" departLane="best" departSpeed="0">
+    <route edges="bottom4E0 E0D0 D0C0 C0B0 B0B1 B1B2 B2A2 A2A1"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="109.1" departLane="best" departSpeed="0">
-    <route edges="left3A3 A3A2"/>
+  <vehicle id="ego" type="ego_type" depart="127.8" departLane="best" departSpeed="0">
+    <route edges="right3E3 E3E4"/>
   </vehicle>
 </routes>

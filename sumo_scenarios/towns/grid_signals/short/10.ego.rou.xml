@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="118.1" departLane="best" departSpeed="0">
-    <route edges="D0C0 C0bottom2"/>
+  <vehicle id="ego" type="ego_type" depart="121.6" departLane="best" departSpeed="0">
+    <route edges="E4D4 D4top3"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="128.0" departLane="best" departSpeed="0">
-    <route edges="bottom0A0 A0left0"/>
+  <vehicle id="ego" type="ego_type" depart="141.6" departLane="best" departSpeed="0">
+    <route edges="top0A4 A4B4"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="149.8" departLane="best" departSpeed="0">
-    <route edges="A1A0 A0bottom0"/>
+  <vehicle id="ego" type="ego_type" depart="144.2" departLane="best" departSpeed="0">
+    <route edges="A2A1 A1left1"/>
   </vehicle>
 </routes>

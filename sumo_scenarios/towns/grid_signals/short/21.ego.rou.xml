@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="112.7" departLane="best" departSpeed="0">
-    <route edges="left1A1 A1A2"/>
+  <vehicle id="ego" type="ego_type" depart="136.4" departLane="best" departSpeed="0">
+    <route edges="A3A2 A2left2"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="111.7" departLane="best" departSpeed="0">
-    <route edges="D4E4 E4right4"/>
+  <vehicle id="ego" type="ego_type" depart="113.2" departLane="best" departSpeed="0">
+    <route edges="D3E3 E3right3"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="100.4" departLane="best" departSpeed="0">
-    <route edges="m8_m9 m9_cBN1"/>
+  <vehicle id="ego" type="ego_type" depart="117.0" departLane="best" departSpeed="0">
+    <route edges="cBS1_m9 m9_m8"/>
   </vehicle>
 </routes>

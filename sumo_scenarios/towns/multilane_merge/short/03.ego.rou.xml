@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="131.0" departLane="best" departSpeed="0">
-    <route edges="m5_m4 m4_cAS1"/>
+  <vehicle id="ego" type="ego_type" depart="120.3" departLane="best" departSpeed="0">
+    <route edges="cAN1_m4 m4_m5"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="102.3" departLane="best" departSpeed="0">
-    <route edges="cAN1_m4 m4_cAS1"/>
+  <vehicle id="ego" type="ego_type" depart="119.5" departLane="best" departSpeed="0">
+    <route edges="m3_m4 m4_cAN1"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="118.8" departLane="best" departSpeed="0">
-    <route edges="cAS1_m4 m4_m5"/>
+  <vehicle id="ego" type="ego_type" depart="122.6" departLane="best" departSpeed="0">
+    <route edges="m3_m4 m4_cAS1"/>
   </vehicle>
 </routes>

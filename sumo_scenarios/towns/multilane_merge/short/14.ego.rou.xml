@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="113.1" departLane="best" departSpeed="0">
-    <route edges="cBN1_m9 m9_cBS1"/>
+  <vehicle id="ego" type="ego_type" depart="143.3" departLane="best" departSpeed="0">
+    <route edges="m3_m4 m4_m5"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="145.7" departLane="best" departSpeed="0">
-    <route edges="D2D3 D3C3 C3B3 B3A3 A3A2 A2A1 A1A0 A0left0"/>
+  <vehicle id="ego" type="ego_type" depart="91.2" departLane="best" departSpeed="0">
+    <route edges="C2D2 D2D1 D1C1 C1B1 B1A1 A1A2 A2A3 A3B3"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="130.3" departLane="best" departSpeed="0">
-    <route edges="D1D2 D2right2"/>
+  <vehicle id="ego" type="ego_type" depart="105.2" departLane="best" departSpeed="0">
+    <route edges="right0D0 D0C0"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="132.6" departLane="best" departSpeed="0">
-    <route edges="A2A3 A3left3"/>
+  <vehicle id="ego" type="ego_type" depart="130.3" departLane="best" departSpeed="0">
+    <route edges="D1D2 D2right2"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="131.1" departLane="best" departSpeed="0">
-    <route edges="right0D0 D0bottom3"/>
+  <vehicle id="ego" type="ego_type" depart="118.0" departLane="best" departSpeed="0">
+    <route edges="B3C3 C3top2"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="144.6" departLane="best" departSpeed="0">
-    <route edges="-144 -7 5"/>
+  <vehicle id="ego" type="ego_type" depart="139.7" departLane="best" departSpeed="0">
+    <route edges="-2993 -1485 -928"/>
   </vehicle>
 </routes>

@@ -1,6 +1,6 @@
 <routes>
   <vType id="ego_type" vClass="passenger" length="4.5" accel="2.6" decel="4.5" emergencyDecel="9" maxSpeed="8.3" sigma="0" color="1,0,0"/>
-  <vehicle id="ego" type="ego_type" depart="109.8" departLane="best" departSpeed="0">
-    <route edges="-3969 -3927 -3888"/>
+  <vehicle id="ego" type="ego_type" depart="126.9" departLane="best" departSpeed="0">
+    <route edges="-1612 -1607 -1095"/>
   </vehicle>
 </routes>
