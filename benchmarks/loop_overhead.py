@@ -1,10 +1,12 @@
 """Benchmark: the closed loop's own overhead over raw libsumo stepping, on one case, in one run.
 
 Runs the same case alternately (a) as a closed-loop episode with a trivial constant agent (``always-ac``:
-state reading, executor, scoring, decisions at 2 Hz) and (b) as raw ``libsumo.simulationStep()`` calls for
-the same number of steps from the ego's insertion, and prints steps/s of each and their ratio.
+state reading, scoring, the executor's PID and its commands, decisions at 2 Hz) and (b) as bare
+``libsumo.simulationStep()`` calls that replay the ego commands (speed, lane changes) recorded in (a), so
+both runs simulate exactly the same traffic. Prints steps/s of each (best and median of the repeats) and
+their ratio.
 
-    python benchmarks/loop_overhead.py [CASE.sumocfg] [--repeats 3]
+    python benchmarks/loop_overhead.py [CASE.sumocfg] [--repeats 11]
 """
 
 from __future__ import annotations
@@ -20,33 +22,73 @@ from leapad_service.config import Settings
 from leapad_service.decision.reference import AlwaysAccelerateAgent
 from leapad_service.sim.case import load_case
 from leapad_service.sim.episode import run_episode
-from leapad_service.sim.world import EXECUTOR_LANE_CHANGE_MODE, UNSAFE_SPEED_MODE, SumoWorld
+from leapad_service.sim.world import SumoWorld
 
 DEFAULT_CASE = Path(__file__).resolve().parent.parent / "sumo_scenarios/towns/grid_signals/long/00.sumocfg"
 
 
-def raw_steps_per_s(world: SumoWorld, settings: Settings, spec, seed: int, steps: int) -> float:
-    """Steps/s of bare simulationStep calls after the ego's insertion.
+class RecordingWorld(SumoWorld):
+    """A SumoWorld that logs, for every step, the commands the loop sent to SUMO before it."""
 
-    The ego gets the trivial agent's behaviour without the loop (checks off, one constant speed command),
-    so both runs simulate the same traffic.
-    """
+    log: list[list[tuple[str, float]]] = []
+
+    def __init__(self, settings: Settings) -> None:
+        super().__init__(settings)
+        self._pending: list[tuple[str, float]] = []
+
+    def step(self) -> None:
+        RecordingWorld.log.append(self._pending)
+        self._pending = []
+        super().step()
+
+    def command_speed(self, speed: float) -> None:
+        if speed != self._commanded:
+            self._pending.append(("speed", speed))
+        super().command_speed(speed)
+
+    def change_lane(self, direction: int) -> bool:
+        asked = super().change_lane(direction)
+        if asked:
+            self._pending.append(("lane", direction))
+        return asked
+
+
+def closed_loop(spec, settings: Settings, seed: int) -> tuple[float, int, list]:
+    """One episode; returns (loop wall time, steps under control, the commands before each of those steps)."""
+    import leapad_service.sim.episode as episode
+
+    RecordingWorld.log = []
+    episode.SumoWorld = RecordingWorld  # record the commands without touching the loop's code
+    try:
+        out = run_episode(spec, AlwaysAccelerateAgent(), settings, seed)
+    finally:
+        episode.SumoWorld = SumoWorld
+    return out.loop_wall_s, out.steps, RecordingWorld.log[-out.steps:] if out.steps else []
+
+
+def raw_replay(world: SumoWorld, spec, settings: Settings, seed: int, commands: list) -> float:
+    """Wall time of bare simulationStep calls replaying ``commands`` from the ego's insertion."""
+    ego, v = settings.ego_id, libsumo.vehicle
     world.start(spec, seed)
     world.wait_for_ego()
-    ego = settings.ego_id
-    libsumo.vehicle.setSpeedMode(ego, UNSAFE_SPEED_MODE)
-    libsumo.vehicle.setLaneChangeMode(ego, EXECUTOR_LANE_CHANGE_MODE)
-    libsumo.vehicle.setSpeed(ego, settings.v_max)
+    v.setMaxSpeed(ego, settings.v_max)
+    v.setSpeedMode(ego, 32)
+    v.setLaneChangeMode(ego, 0)
     t0 = time.perf_counter()
-    for _ in range(steps):
+    for step_commands in commands:
+        for kind, value in step_commands:
+            if kind == "speed":
+                v.setSpeed(ego, value)
+            else:
+                v.changeLaneRelative(ego, int(value), settings.step_length)
         libsumo.simulationStep()
-    return steps / (time.perf_counter() - t0)
+    return time.perf_counter() - t0
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("case", nargs="?", default=str(DEFAULT_CASE))
-    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=int, default=11)
     parser.add_argument("--seed", type=int, default=42)
     args = parser.parse_args()
     settings = Settings()
@@ -54,15 +96,16 @@ def main() -> None:
     world = SumoWorld(settings)
     loop_rates, raw_rates = [], []
     for _ in range(args.repeats):
-        out = run_episode(spec, AlwaysAccelerateAgent(), settings, args.seed)
-        loop_rates.append(out.steps / out.loop_wall_s)
-        raw_rates.append(raw_steps_per_s(world, settings, spec, args.seed, out.steps))
-    loop, raw = statistics.median(loop_rates), statistics.median(raw_rates)
-    print(f"case: {args.case}")
-    print(f"steps per episode: {out.steps} (sim {out.result.sim_time_s:.0f} s), repeats: {args.repeats}")
-    print(f"raw libsumo:   {raw:8.1f} steps/s (median; all: {', '.join(f'{r:.0f}' for r in raw_rates)})")
-    print(f"closed loop:   {loop:8.1f} steps/s (median; all: {', '.join(f'{r:.0f}' for r in loop_rates)})")
-    print(f"ratio raw/loop: {raw / loop:.3f}  -> loop overhead {100.0 * (raw / loop - 1.0):+.1f}% (target <= 15%)")
+        wall, steps, commands = closed_loop(spec, settings, args.seed)
+        loop_rates.append(steps / wall)
+        raw_rates.append(len(commands) / raw_replay(world, spec, settings, args.seed, commands))
+    for name, rates in (("raw libsumo", raw_rates), ("closed loop", loop_rates)):
+        print(f"{name:12s} best {max(rates):7.1f} steps/s, median {statistics.median(rates):7.1f} "
+              f"(all: {', '.join(f'{r:.0f}' for r in rates)})")
+    best, median = max(raw_rates) / max(loop_rates), statistics.median(raw_rates) / statistics.median(loop_rates)
+    print(f"case {args.case}: {steps} steps per episode, {args.repeats} repeats")
+    print(f"ratio raw/loop: best {best:.3f}, median {median:.3f} -> loop overhead {100 * (best - 1):+.1f}% (best), "
+          f"{100 * (median - 1):+.1f}% (median); target <= 15%")
 
 
 if __name__ == "__main__":

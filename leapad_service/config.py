@@ -105,6 +105,31 @@ class AnalyticSettings(BaseModel):
     llm: LLMSettings = LLMSettings()
 
 
+class EmbeddingsSettings(BaseModel):
+    """The text encoder T_e of the memory bank."""
+
+    backend: Literal["wordllama", "openai"] = "wordllama"
+    dim: int | None = Field(None, gt=0, description="wordllama: 64/128/256/512/1024 (256 default); openai: probed")
+    base_url: str = Field("http://127.0.0.1:8000/v1", description="openai backend: up to and including /v1")
+    model: str = "text-embedding-3-small"
+    api_key: SecretStr = SecretStr("")
+    timeout_s: float = Field(30.0, gt=0)
+
+
+class MemorySettings(BaseModel):
+    """The memory bank: SQLite (or PostgreSQL) as the truth, a FAISS index file as a cache."""
+
+    url: str = Field("sqlite:///memory/leapad.db", description="SQLAlchemy database URL")
+    index_path: str | None = Field(None, description="FAISS index file (default: next to a SQLite database)")
+    embeddings: EmbeddingsSettings = EmbeddingsSettings()
+    exact_limit: int = Field(
+        50_000, ge=0, description="up to this many vectors the index is exact (flat); above, IVF"
+    )
+    ivf_nprobe: int = Field(16, ge=1, description="IVF lists probed per query")
+    search_overfetch: int = Field(4, ge=1, description="candidates fetched per result when filtering")
+    refresh_s: float = Field(1.0, ge=0, description="a reader checks the database for others' writes this often [s]")
+
+
 class Settings(BaseSettings):
     """All settings of leapad-service; read from ``LEAPAD_*`` environment variables."""
 
@@ -120,6 +145,7 @@ class Settings(BaseSettings):
     scoring: ScoringSettings = ScoringSettings()
     perception: PerceptionSettings = PerceptionSettings()
     analytic: AnalyticSettings = AnalyticSettings()
+    memory: MemorySettings = MemorySettings()
     sumo_extra_args: list[str] = Field(default_factory=list, description="extra sumo command-line options")
     time_to_teleport_s: float = Field(300.0, description="SUMO --time-to-teleport for background jams")
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from datetime import datetime
 from enum import StrEnum
 from pathlib import Path
 
@@ -269,12 +270,62 @@ class Frame(BaseModel):
     reasoning: str = ""
     latency_ms: float
     scene: str = Field("", description="the scene description D the decision was made on")
+    scene_data: SceneDescription | None = Field(None, description="the same scene, structured")
     caption: str = ""
     objects: list[str] = Field(default_factory=list)
     backend: str | None = None
     model: str | None = None
     prompt_id: str | None = None
     fallback: str | None = None
+
+
+class SampleSource(StrEnum):
+    """Where a memory sample came from."""
+
+    ANALYTIC = "analytic"
+    REFLECTION = "reflection"
+    IMPORT = "import"
+
+
+class MemorySampleIn(BaseModel):
+    """A memory sample to store: scene D, reasoning R, decision S and where it came from."""
+
+    source: SampleSource = SampleSource.ANALYTIC
+    town: str = ""
+    case: str = ""
+    run_id: str = ""
+    sim_time: float = 0.0
+    scene_text: str = Field(min_length=1)
+    scene: SceneDescription | None = None
+    caption: str = Field(min_length=1)
+    reasoning: str = Field(min_length=1)
+    decision: MetaAction
+    prompt_id: str | None = None
+    model: str | None = None
+    route_ds: float | None = None
+    corrects_id: int | None = None
+    corrects_time: float | None = None
+    job_id: str | None = None
+    event: dict | None = None
+    dedup_key: str | None = Field(None, description="idempotency key: a second add with it is a no-op")
+
+
+class MemorySample(MemorySampleIn):
+    """A stored memory sample."""
+
+    id: int
+    created_at: datetime
+    withdrawn: bool = False
+    ego: EgoState | None = None
+    encoder: str = ""
+    dim: int = 0
+
+
+class SearchHit(BaseModel):
+    """A retrieved memory sample and its cosine similarity to the query."""
+
+    sample: MemorySample
+    score: float
 
 
 class CaseResult(BaseModel):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 from tqdm import tqdm
@@ -23,8 +24,12 @@ def evaluate(
     resume: bool = False,
     net: str | None = None,
     progress: bool = True,
+    on_output: Callable[[TaskOutput], None] | None = None,
 ) -> tuple[ResultsStore, RunSummary]:
-    """Evaluate ``agent`` on ``cases`` and write ``out_dir``; returns the store and the run summary."""
+    """Evaluate ``agent`` on ``cases`` and write ``out_dir``; returns the store and the run summary.
+
+    ``on_output`` sees every finished episode (result and frames) before it is recorded, in this process.
+    """
     seed = settings.seed if seed is None else seed
     store = ResultsStore(
         out_dir, RunHeader(agent=agent, seed=seed, settings=settings.model_dump(mode="json")), resume=resume
@@ -37,6 +42,8 @@ def evaluate(
     bar = tqdm(total=len(todo), desc=f"eval {agent}", unit="case", disable=not progress)
 
     def on_done(out: TaskOutput) -> None:
+        if on_output is not None:
+            on_output(out)
         store.add(out.result, out.frames)
         bar.set_postfix_str(f"{out.result.case_id}: DS {out.result.ds:.0f}", refresh=False)
         bar.update()

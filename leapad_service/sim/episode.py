@@ -63,11 +63,12 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
             latency_ms = (time.perf_counter() - t0) * 1000.0
             latencies.append(latency_ms)
             scene = decision.scene
+            # model_construct: these values come from the loop itself; validating them costs the hot path.
             frames.append(
-                Frame(
+                Frame.model_construct(
                     time=facts.time, speed=facts.speed, target_speed=executor.target_speed,
                     progress_m=facts.progress_m, action=decision.action, reasoning=decision.reasoning,
-                    latency_ms=round(latency_ms, 4), scene=scene.text if scene else "",
+                    latency_ms=round(latency_ms, 4), scene=scene.text if scene else "", scene_data=scene,
                     caption=scene.caption if scene else "", objects=decision.objects, backend=decision.backend,
                     model=decision.model, prompt_id=decision.prompt_id, fallback=decision.fallback,
                 )

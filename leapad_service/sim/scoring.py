@@ -67,7 +67,7 @@ class StepFacts:
     speed: float
     lane_id: str
     progress_m: float
-    x: float = 0.0
+    x: float = 0.0  #: position, read by the world only on steps that can record an infraction
     y: float = 0.0
     approach: Approach | None = None
     contacts: tuple[Contact, ...] = ()

@@ -32,16 +32,8 @@ from leapad_service.sim.executor import VehicleLimits
 from leapad_service.sim.route import RouteGeometry
 from leapad_service.sim.scoring import ActorKind, Approach, Contact, StepFacts
 
-_EGO_VARS = (
-    libsumo.VAR_SPEED,
-    libsumo.VAR_ACCELERATION,
-    libsumo.VAR_POSITION,
-    libsumo.VAR_ANGLE,
-    libsumo.VAR_LANE_ID,
-    libsumo.VAR_LANE_INDEX,
-    libsumo.VAR_LANEPOSITION,
-    libsumo.VAR_ROUTE_INDEX,
-)
+#: what every step needs; the rest of the ego's state is read only at decision steps or on events
+_EGO_VARS = (libsumo.VAR_SPEED, libsumo.VAR_LANE_ID, libsumo.VAR_LANEPOSITION, libsumo.VAR_ROUTE_INDEX)
 _OBJECT_VARS = (
     libsumo.VAR_POSITION,
     libsumo.VAR_SPEED,
@@ -101,6 +93,8 @@ class SumoWorld:
         self._lane_kinds: dict[str, LaneKind] = {}
         self._person_sizes: dict[str, tuple[float, float]] = {}
         self._junction_link: tuple[Manoeuvre, str] = (Manoeuvre.STRAIGHT, "")
+        self._commanded: float | None = None
+        self._prev_lane = ""
         self._kinds: dict[str, ActorKind] = {}
         self._route: RouteGeometry | None = None
         self._state: dict[int, object] = {}
@@ -145,6 +139,8 @@ class SumoWorld:
         self._kinds.clear()
         self._lane_kinds.clear()
         self._person_sizes.clear()
+        self._commanded = None
+        self._prev_lane = ""
         self.step_count = 0
 
     def step(self) -> None:
@@ -207,11 +203,7 @@ class SumoWorld:
         v = libsumo.vehicle
         return {
             libsumo.VAR_SPEED: v.getSpeed(self.ego),
-            libsumo.VAR_ACCELERATION: v.getAcceleration(self.ego),
-            libsumo.VAR_POSITION: v.getPosition(self.ego),
-            libsumo.VAR_ANGLE: v.getAngle(self.ego),
             libsumo.VAR_LANE_ID: v.getLaneID(self.ego),
-            libsumo.VAR_LANE_INDEX: v.getLaneIndex(self.ego),
             libsumo.VAR_LANEPOSITION: v.getLanePosition(self.ego),
             libsumo.VAR_ROUTE_INDEX: v.getRouteIndex(self.ego),
         }
@@ -247,7 +239,6 @@ class SumoWorld:
         lane_id: str = st[libsumo.VAR_LANE_ID]
         pos: float = st[libsumo.VAR_LANEPOSITION]
         speed: float = st[libsumo.VAR_SPEED]
-        x, y = st[libsumo.VAR_POSITION]
         approach = None
         if not lane_id.startswith(":"):
             length, _ = self._lane(lane_id)
@@ -256,10 +247,16 @@ class SumoWorld:
                 links = libsumo.vehicle.getNextLinks(self.ego)
                 if links:
                     approach = Approach(state=links[0][5], distance=remaining)
+        contacts = self._contacts()
+        # Scoring records a position only with a collision or on entering a junction: read it only then.
+        x = y = 0.0
+        if contacts or lane_id != self._prev_lane:
+            x, y = libsumo.vehicle.getPosition(self.ego)
+        self._prev_lane = lane_id
         return StepFacts(
             time=self.time(), speed=speed, lane_id=lane_id, x=x, y=y,
             progress_m=self._route.progress(st[libsumo.VAR_ROUTE_INDEX], lane_id, pos),
-            approach=approach, contacts=self._contacts(),
+            approach=approach, contacts=contacts,
         )
 
     def _contacts(self) -> tuple[Contact, ...]:
@@ -395,18 +392,20 @@ class SumoWorld:
 
     def observe(self, facts: StepFacts, target_speed: float, perceives: bool = False) -> Observation:
         """The agent's view at a decision step."""
-        st = self._state
+        st, v = self._state, libsumo.vehicle
         lane_id = facts.lane_id
+        x, y = v.getPosition(self.ego)
         tls = libsumo.vehicle.getNextTLS(self.ego)
         light = TrafficLightAhead(tls_id=tls[0][0], distance=tls[0][2], state=tls[0][3]) if tls else None
         route = self._route
-        return Observation(
+        # model_construct: SUMO's values are already typed; validation would cost every decision step.
+        return Observation.model_construct(
             time=facts.time,
             step=self.step_count,
-            ego=EgoState(
-                speed=facts.speed, acceleration=st[libsumo.VAR_ACCELERATION], target_speed=target_speed,
-                x=facts.x, y=facts.y, angle=st[libsumo.VAR_ANGLE], lane_id=lane_id,
-                lane_index=st[libsumo.VAR_LANE_INDEX], lane_position=st[libsumo.VAR_LANEPOSITION],
+            ego=EgoState.model_construct(
+                speed=facts.speed, acceleration=v.getAcceleration(self.ego), target_speed=target_speed,
+                x=x, y=y, angle=v.getAngle(self.ego), lane_id=lane_id,
+                lane_index=v.getLaneIndex(self.ego), lane_position=st[libsumo.VAR_LANEPOSITION],
                 speed_limit=self._lane(lane_id)[1], progress_m=facts.progress_m, route_length_m=route.length,
             ),
             traffic_light=light,
@@ -415,8 +414,11 @@ class SumoWorld:
 
     # --- commands --------------------------------------------------------------------------------------------
     def command_speed(self, speed: float) -> None:
-        """Make the ego drive at ``speed`` during the next step."""
-        libsumo.vehicle.setSpeed(self.ego, speed)
+        """Make the ego drive at ``speed`` from the next step on."""
+        # SUMO keeps a commanded speed until the next command: cruising needs no call per step.
+        if speed != self._commanded:
+            libsumo.vehicle.setSpeed(self.ego, speed)
+            self._commanded = speed
 
     def route_lane_offset(self) -> int:
         """Lanes to change (+ left, - right) so that the current lane continues along the route."""

@@ -1,0 +1,85 @@
+"""Text encoders T_e for the compressed captions: WordLlama (ships in its wheel, offline) or any
+OpenAI-compatible embeddings endpoint."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Protocol
+
+import httpx
+import numpy as np
+
+from leapad_service.config import EmbeddingsSettings
+
+
+class EncoderError(RuntimeError):
+    """The encoder could not produce embeddings."""
+
+
+class TextEncoder(Protocol):
+    """Turns texts into L2-normalised float32 vectors (cosine = inner product)."""
+
+    name: str
+    dim: int
+
+    def encode(self, texts: list[str]) -> np.ndarray:
+        """``len(texts) x dim`` normalised float32 embeddings."""
+
+
+def normalise(vectors: np.ndarray) -> np.ndarray:
+    """Rows scaled to unit length (zero rows stay zero)."""
+    vectors = np.ascontiguousarray(vectors, dtype=np.float32)
+    norms = np.linalg.norm(vectors, axis=1, keepdims=True)
+    return vectors / np.where(norms == 0, 1.0, norms)
+
+
+class WordLlamaEncoder:
+    """The 256-d WordLlama model that ships inside the wordllama wheel; never downloads."""
+
+    def __init__(self, dim: int = 256) -> None:
+        import wordllama
+        from wordllama import WordLlama
+
+        self._model = WordLlama.load(cache_dir=Path(wordllama.__file__).parent, disable_download=True, dim=dim)
+        self.dim = dim
+        self.name = f"wordllama-l2_supercat-{dim}"
+
+    def encode(self, texts: list[str]) -> np.ndarray:
+        """Embeddings of ``texts``."""
+        if not texts:
+            return np.zeros((0, self.dim), dtype=np.float32)
+        return normalise(self._model.embed(list(texts)))
+
+
+class OpenAIEmbeddingsEncoder:
+    """Any OpenAI-compatible ``/embeddings`` endpoint."""
+
+    def __init__(self, cfg: EmbeddingsSettings) -> None:
+        self.cfg = cfg
+        self.name = f"openai:{cfg.model}"
+        key = cfg.api_key.get_secret_value()
+        self._client = httpx.Client(base_url=cfg.base_url.rstrip("/"), timeout=cfg.timeout_s,
+                                    headers={"Authorization": f"Bearer {key}"} if key else {})
+        self.dim = cfg.dim or self.encode(["dimension probe"]).shape[1]
+
+    def encode(self, texts: list[str]) -> np.ndarray:
+        """Embeddings of ``texts`` from the endpoint, in input order."""
+        if not texts:
+            return np.zeros((0, self.dim), dtype=np.float32)
+        try:
+            response = self._client.post("/embeddings", json={"model": self.cfg.model, "input": list(texts)})
+            response.raise_for_status()
+            data = sorted(response.json()["data"], key=lambda d: d["index"])
+            vectors = np.asarray([d["embedding"] for d in data], dtype=np.float32)
+        except (httpx.HTTPError, ValueError, KeyError, TypeError) as exc:
+            raise EncoderError(f"embeddings endpoint {self.cfg.base_url} failed: {exc}") from exc
+        if vectors.shape[0] != len(texts):
+            raise EncoderError(f"asked for {len(texts)} embeddings, got {vectors.shape[0]}")
+        return normalise(vectors)
+
+
+def make_encoder(cfg: EmbeddingsSettings) -> TextEncoder:
+    """The encoder the settings name."""
+    if cfg.backend == "wordllama":
+        return WordLlamaEncoder(cfg.dim or 256)
+    return OpenAIEmbeddingsEncoder(cfg)

@@ -1,0 +1,59 @@
+"""ORM models of the memory bank (SQLAlchemy 2). The schema is owned by the alembic migrations in migrations/."""
+
+from __future__ import annotations
+
+from datetime import UTC, datetime
+
+from sqlalchemy import JSON, Boolean, DateTime, Float, Index, Integer, LargeBinary, String, Text
+from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
+
+
+class Base(DeclarativeBase):
+    """Declarative base of the memory bank's tables."""
+
+
+def _now() -> datetime:
+    return datetime.now(UTC)
+
+
+class SampleRow(Base):
+    """One memory sample: scene D, reasoning R, decision S, provenance, and the caption's embedding."""
+
+    __tablename__ = "memory_samples"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=_now, index=True)
+    source: Mapped[str] = mapped_column(String(16), index=True)
+    town: Mapped[str] = mapped_column(String(128), default="", index=True)
+    case: Mapped[str] = mapped_column(String(512), default="")
+    run_id: Mapped[str] = mapped_column(String(64), default="", index=True)
+    sim_time: Mapped[float] = mapped_column(Float, default=0.0)
+    scene_text: Mapped[str] = mapped_column(Text)
+    scene: Mapped[dict | None] = mapped_column(JSON, nullable=True)
+    caption: Mapped[str] = mapped_column(Text)
+    reasoning: Mapped[str] = mapped_column(Text)
+    decision: Mapped[str] = mapped_column(String(8), index=True)
+    ego: Mapped[dict | None] = mapped_column(JSON, nullable=True)
+    prompt_id: Mapped[str | None] = mapped_column(String(64), nullable=True)
+    model: Mapped[str | None] = mapped_column(String(128), nullable=True)
+    route_ds: Mapped[float | None] = mapped_column(Float, nullable=True)
+    withdrawn: Mapped[bool] = mapped_column(Boolean, default=False, index=True)
+    corrects_id: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    corrects_time: Mapped[float | None] = mapped_column(Float, nullable=True)
+    job_id: Mapped[str | None] = mapped_column(String(64), nullable=True)
+    event: Mapped[dict | None] = mapped_column(JSON, nullable=True)
+    dedup_key: Mapped[str | None] = mapped_column(String(256), unique=True, nullable=True)
+    embedding: Mapped[bytes] = mapped_column(LargeBinary)
+    encoder: Mapped[str] = mapped_column(String(128))
+    dim: Mapped[int] = mapped_column(Integer)
+
+    __table_args__ = (Index("ix_memory_samples_active_town", "withdrawn", "town"),)
+
+
+class BankMeta(Base):
+    """Key/value facts about the bank: its encoder and a revision counter bumped by every write."""
+
+    __tablename__ = "bank_meta"
+
+    key: Mapped[str] = mapped_column(String(64), primary_key=True)
+    value: Mapped[str] = mapped_column(Text)

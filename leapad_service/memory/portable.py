@@ -1,0 +1,85 @@
+"""Export and import of memory samples as chat-format JSONL, directly usable for supervised fine-tuning.
+
+Each line is ``{"messages": [system, user = scene D, assistant = "## Reasoning R ## Decision S"], "metadata":
+{...}}``; the metadata carries the rest of the sample (caption, town, provenance) so a round trip loses nothing.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Iterable, Iterator
+from pathlib import Path
+
+from pydantic import ValidationError
+
+from leapad_service.decision.analytic.prompts import SYSTEM_PROMPT, ReplyFormatError, parse_reply
+from leapad_service.decision.analytic.rules import format_reply
+from leapad_service.schemas import MemorySample, MemorySampleIn, SampleSource
+
+_META_FIELDS = ("source", "town", "case", "run_id", "sim_time", "caption", "prompt_id", "model", "route_ds",
+                "corrects_id", "corrects_time", "job_id", "event", "dedup_key", "scene", "withdrawn", "id")
+
+
+class ImportFormatError(ValueError):
+    """A JSONL line that is not a usable chat-format sample; the message names the line."""
+
+
+def to_chat_record(sample: MemorySample, system_prompt: str = SYSTEM_PROMPT) -> dict:
+    """One sample as a chat-format training record."""
+    meta = sample.model_dump(mode="json", include=set(_META_FIELDS))
+    return {
+        "messages": [
+            {"role": "system", "content": system_prompt},
+            {"role": "user", "content": sample.scene_text},
+            {"role": "assistant", "content": format_reply(sample.reasoning, sample.decision)},
+        ],
+        "metadata": meta,
+    }
+
+
+def write_jsonl(samples: Iterable[MemorySample], path: Path) -> int:
+    """Write samples as chat JSONL; returns how many."""
+    n = 0
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", encoding="utf-8") as fh:
+        for sample in samples:
+            fh.write(json.dumps(to_chat_record(sample), ensure_ascii=False) + "\n")
+            n += 1
+    return n
+
+
+def from_chat_record(record: dict, where: str = "") -> MemorySampleIn:
+    """A sample to store from one chat record; :class:`ImportFormatError` when it is not one."""
+    try:
+        messages = {m["role"]: m["content"] for m in record["messages"]}
+        user, assistant = messages["user"], messages["assistant"]
+    except (KeyError, TypeError) as exc:
+        raise ImportFormatError(f"{where}: needs 'messages' with a user and an assistant turn") from exc
+    try:
+        reasoning, action = parse_reply(assistant)
+    except ReplyFormatError as exc:
+        raise ImportFormatError(f"{where}: assistant turn: {exc}") from exc
+    meta = dict(record.get("metadata") or {})
+    key = meta.get("dedup_key") or "import:" + hashlib.sha256((user + "\x00" + assistant).encode()).hexdigest()[:32]
+    fields = {k: meta[k] for k in _META_FIELDS if k in meta and k not in ("id", "withdrawn", "source", "dedup_key")}
+    # A caption is the retrieval key; without one the scene text stands in for it.
+    fields.setdefault("caption", user)
+    try:
+        return MemorySampleIn(**fields, scene_text=user, reasoning=reasoning, decision=action,
+                              source=SampleSource.IMPORT, dedup_key=key)
+    except ValidationError as exc:
+        raise ImportFormatError(f"{where}: {exc.errors()[0]['loc']}: {exc.errors()[0]['msg']}") from exc
+
+
+def read_jsonl(path: Path) -> Iterator[MemorySampleIn]:
+    """Samples from a chat JSONL file; the first bad line stops the import with its line number."""
+    with path.open(encoding="utf-8") as fh:
+        for n, line in enumerate(fh, start=1):
+            if not line.strip():
+                continue
+            try:
+                record = json.loads(line)
+            except json.JSONDecodeError as exc:
+                raise ImportFormatError(f"{path}:{n}: not JSON: {exc}") from exc
+            yield from_chat_record(record, f"{path}:{n}")
