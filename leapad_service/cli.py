@@ -8,6 +8,7 @@ from typing import Annotated
 
 import typer
 
+from leapad_service.cli_memory import accumulate_cmd, db_app, memory_app
 from leapad_service.config import get_settings
 from leapad_service.decision.registry import agent_names
 from leapad_service.evaluation.cases import CaseSelectionError, expand_cases
@@ -99,6 +100,10 @@ def demo_cmd(
         )
     typer.echo("\n".join(rows))
 
+
+app.add_typer(memory_app, name="memory")
+app.add_typer(db_app, name="db")
+app.command("accumulate")(accumulate_cmd)
 
 if __name__ == "__main__":
     app()

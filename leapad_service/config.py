@@ -109,7 +109,7 @@ class EmbeddingsSettings(BaseModel):
     """The text encoder T_e of the memory bank."""
 
     backend: Literal["wordllama", "openai"] = "wordllama"
-    dim: int | None = Field(None, gt=0, description="wordllama: 64/128/256/512/1024 (256 default); openai: probed")
+    dim: int | None = Field(None, gt=0, description="wordllama: up to 256 (truncated below); openai: probed")
     base_url: str = Field("http://127.0.0.1:8000/v1", description="openai backend: up to and including /v1")
     model: str = "text-embedding-3-small"
     api_key: SecretStr = SecretStr("")
@@ -123,7 +123,7 @@ class MemorySettings(BaseModel):
     index_path: str | None = Field(None, description="FAISS index file (default: next to a SQLite database)")
     embeddings: EmbeddingsSettings = EmbeddingsSettings()
     exact_limit: int = Field(
-        50_000, ge=0, description="up to this many vectors the index is exact (flat); above, IVF"
+        20_000, ge=0, description="up to this many vectors the index is exact (flat); above, IVF"
     )
     ivf_nprobe: int = Field(16, ge=1, description="IVF lists probed per query")
     search_overfetch: int = Field(4, ge=1, description="candidates fetched per result when filtering")

@@ -34,13 +34,19 @@ def normalise(vectors: np.ndarray) -> np.ndarray:
 
 
 class WordLlamaEncoder:
-    """The 256-d WordLlama model that ships inside the wordllama wheel; never downloads."""
+    """The 256-d WordLlama model that ships inside the wordllama wheel; never downloads.
+
+    Smaller ``dim`` values truncate its matryoshka embeddings (only the 256-d weights ship).
+    """
 
     def __init__(self, dim: int = 256) -> None:
         import wordllama
         from wordllama import WordLlama
 
-        self._model = WordLlama.load(cache_dir=Path(wordllama.__file__).parent, disable_download=True, dim=dim)
+        if not 0 < dim <= 256:
+            raise ValueError(f"WordLlama ships 256-d weights; dim must be 1..256, not {dim}")
+        self._model = WordLlama.load(cache_dir=Path(wordllama.__file__).parent, disable_download=True,
+                                     trunc_dim=dim if dim < 256 else None)
         self.dim = dim
         self.name = f"wordllama-l2_supercat-{dim}"
 

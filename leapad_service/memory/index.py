@@ -1,8 +1,9 @@
 """The FAISS vector index of the memory bank: a cache keyed by the database's primary keys.
 
 Inner product over L2-normalised vectors is cosine similarity. Up to ``exact_limit`` vectors the index is
-exact (``IndexIDMap2`` over ``IndexFlatIP``); above it an ``IndexIVFFlat`` (which stores the keys itself and
-supports removal) keeps a query in the sub-millisecond range. The file is written atomically with a manifest
+exact (``IndexIDMap2`` over ``IndexFlatIP``: a 10K bank answers in ~0.4 ms); above it an ``IndexIVFFlat``
+(which stores the keys itself and supports removal) keeps a query sub-millisecond where flat search grows
+linearly (~5 ms at 100K, ~100 ms at 1M on this machine; benchmarks/retrieval.py). The file is written atomically with a manifest
 (revision, count, encoder, checksum) so a stale or corrupted file is detected and rebuilt from the database.
 """
 
@@ -55,6 +56,7 @@ class VectorIndex:
             ivf = faiss.IndexIVFFlat(quantizer, dim, nlist, faiss.METRIC_INNER_PRODUCT)
             rng = np.random.default_rng(0)
             sample = vectors[rng.choice(n, size=min(n, nlist * 64), replace=False)]
+            faiss.omp_set_num_threads(os.cpu_count() or 1)
             ivf.train(sample)
             out = cls(ivf, dim, "ivf", nprobe)
         if n:
@@ -83,6 +85,8 @@ class VectorIndex:
         """(id, cosine) of the ``k`` nearest vectors, best first."""
         if self.count == 0 or k <= 0:
             return []
+        # One query is too small to share between threads: OpenMP's start-up costs more than it saves.
+        faiss.omp_set_num_threads(1)
         scores, ids = self.index.search(_vecs(vector, self.dim), min(k, self.count))
         return [(int(i), float(s)) for i, s in zip(ids[0], scores[0]) if i != -1]
 

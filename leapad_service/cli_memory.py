@@ -1,0 +1,180 @@
+"""``leapad memory ...``, ``leapad db ...`` and ``leapad accumulate``: the memory bank from the command line."""
+
+from __future__ import annotations
+
+import json
+import uuid
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from leapad_service.config import Settings, get_settings
+from leapad_service.evaluation.cases import CaseSelectionError, expand_cases
+from leapad_service.evaluation.results import summary_markdown
+from leapad_service.memory.bank import EncoderMismatchError, MemoryBank, SampleFilter, SampleNotFoundError
+from leapad_service.memory.encoders import make_encoder
+from leapad_service.memory.portable import ImportFormatError, read_jsonl, write_jsonl
+from leapad_service.schemas import SampleSource
+
+memory_app = typer.Typer(help="Inspect and curate the memory bank.", no_args_is_help=True)
+db_app = typer.Typer(help="Database schema (alembic migrations).", no_args_is_help=True)
+
+MemoryUrl = Annotated[str | None, typer.Option("--memory", help="memory bank database URL (default: settings)")]
+
+
+def _settings(memory: str | None) -> Settings:
+    settings = get_settings()
+    if memory:
+        settings = settings.model_copy(update={"memory": settings.memory.model_copy(update={"url": memory})})
+    return settings
+
+
+def open_bank(memory: str | None) -> MemoryBank:
+    """The bank at ``memory`` (or the configured one), migrated to the current schema."""
+    try:
+        return MemoryBank(_settings(memory).memory)
+    except EncoderMismatchError as exc:
+        raise typer.BadParameter(str(exc)) from exc
+
+
+def _filter(town, source, decision, withdrawn, text) -> SampleFilter:
+    return SampleFilter(town=town, source=SampleSource(source) if source else None, decision=decision,
+                        withdrawn_only=withdrawn == "only", include_withdrawn=withdrawn == "include", text=text)
+
+
+Town = Annotated[str | None, typer.Option(help="only this town")]
+Source = Annotated[str | None, typer.Option(help="only this source: analytic, reflection, import")]
+Decision = Annotated[str | None, typer.Option(help="only this decision: AC, DC, IDLE, STOP")]
+Withdrawn = Annotated[str, typer.Option(help="withdrawn samples: exclude, include or only")]
+
+
+@db_app.command("upgrade")
+def db_upgrade(memory: MemoryUrl = None) -> None:
+    """Create or migrate the memory bank's database to the newest schema."""
+    from sqlalchemy import create_engine
+
+    from leapad_service.memory.migrate import current_revision, upgrade_database
+
+    engine = create_engine(_settings(memory).memory.url)
+    upgrade_database(engine)
+    typer.echo(f"database at revision {current_revision(engine)}")
+
+
+@memory_app.command("stats")
+def stats_cmd(memory: MemoryUrl = None) -> None:
+    """Counts per town, decision and source, the encoder and the index state (JSON)."""
+    bank = open_bank(memory)
+    typer.echo(json.dumps(bank.stats(), indent=2))
+
+
+@memory_app.command("search")
+def search_cmd(
+    query: Annotated[str, typer.Argument(help="a compressed caption or scene text")],
+    k: Annotated[int, typer.Option(min=1, help="how many")] = 3,
+    town: Town = None, source: Source = None, decision: Decision = None, withdrawn: Withdrawn = "exclude",
+    memory: MemoryUrl = None,
+) -> None:
+    """Top-k samples by cosine similarity of the caption embeddings."""
+    bank = open_bank(memory)
+    for hit in bank.search(query, k, _filter(town, source, decision, withdrawn, None)):
+        s = hit.sample
+        typer.echo(f"{hit.score:.4f}  #{s.id} [{s.town}] {s.decision.value:4s} {s.caption}")
+
+
+@memory_app.command("show")
+def show_cmd(sample_id: int, memory: MemoryUrl = None) -> None:
+    """One sample in full (JSON)."""
+    try:
+        sample = open_bank(memory).get(sample_id)
+    except SampleNotFoundError as exc:
+        raise typer.BadParameter(str(exc)) from exc
+    typer.echo(sample.model_dump_json(indent=2))
+
+
+@memory_app.command("withdraw")
+def withdraw_cmd(ids: list[int], memory: MemoryUrl = None) -> None:
+    """Withdraw samples: kept, but never retrieved or exported for training."""
+    bank = open_bank(memory)
+    n = bank.withdraw(ids)
+    bank.close()
+    typer.echo(f"withdrew {n} of {len(ids)}")
+
+
+@memory_app.command("restore")
+def restore_cmd(ids: list[int], memory: MemoryUrl = None) -> None:
+    """Undo withdrawals."""
+    bank = open_bank(memory)
+    n = bank.restore(ids)
+    bank.close()
+    typer.echo(f"restored {n} of {len(ids)}")
+
+
+@memory_app.command("export")
+def export_cmd(
+    out: Annotated[Path, typer.Argument(help="JSONL file to write")],
+    town: Town = None, source: Source = None, decision: Decision = None, withdrawn: Withdrawn = "exclude",
+    text: Annotated[str | None, typer.Option(help="only samples whose scene, caption or reasoning contain it")] = None,
+    memory: MemoryUrl = None,
+) -> None:
+    """Export samples as chat-format JSONL (system/user/assistant), ready for SFT."""
+    bank = open_bank(memory)
+    n = write_jsonl(bank.iter_samples(_filter(town, source, decision, withdrawn, text)), out)
+    typer.echo(f"exported {n} samples to {out}")
+
+
+@memory_app.command("import")
+def import_cmd(
+    path: Annotated[Path, typer.Argument(help="chat-format JSONL file", exists=True, dir_okay=False)],
+    memory: MemoryUrl = None,
+) -> None:
+    """Import chat-format JSONL. The whole file is checked first: a bad line imports nothing."""
+    try:
+        samples = list(read_jsonl(path))
+    except ImportFormatError as exc:
+        raise typer.BadParameter(f"nothing imported: {exc}") from exc
+    bank = open_bank(memory)
+    before = bank.count(SampleFilter(include_withdrawn=True))
+    bank.add(samples)
+    bank.close()
+    added = bank.count(SampleFilter(include_withdrawn=True)) - before
+    typer.echo(f"read {len(samples)} samples, added {added} (the rest were already in the bank)")
+
+
+@memory_app.command("reembed")
+def reembed_cmd(memory: MemoryUrl = None) -> None:
+    """Recompute every embedding with the configured encoder (LEAPAD_MEMORY__EMBEDDINGS__...)."""
+    settings = _settings(memory)
+    bank = MemoryBank(settings.memory, upgrade=True)
+    encoder = make_encoder(settings.memory.embeddings)
+    n = bank.reembed(encoder)
+    bank.close()
+    typer.echo(f"re-embedded {n} samples with {encoder.name} (dim {encoder.dim})")
+
+
+def accumulate_cmd(
+    cases: Annotated[list[str], typer.Argument(help="case files, globs or directories to drive")],
+    memory: MemoryUrl = None,
+    out: Annotated[Path, typer.Option(help="results directory of the driving run")] = Path("runs/accumulate"),
+    workers: Annotated[int | None, typer.Option(min=1, help="parallel SUMO worker processes")] = None,
+    run_id: Annotated[str | None, typer.Option(help="id stored with every sample (default: new)")] = None,
+    resume: Annotated[bool, typer.Option(help="skip cases already driven in OUT")] = False,
+    seed: Annotated[int | None, typer.Option(help="SUMO seed")] = None,
+) -> None:
+    """The Analytic Process drives the cases and stores its (scene, reasoning, decision) samples."""
+    from leapad_service.learning.accumulate import accumulate
+
+    settings = _settings(memory)
+    try:
+        selected = expand_cases(cases)
+    except CaseSelectionError as exc:
+        raise typer.BadParameter(str(exc)) from exc
+    bank = open_bank(memory)
+    run = run_id or uuid.uuid4().hex[:12]
+    summary, added = accumulate(selected, bank, settings, out, run_id=run, workers=workers or settings.workers,
+                                resume=resume, seed=seed)
+    bank.close()
+    typer.echo(summary_markdown(summary))
+    typer.echo(f"run {run}: added {added} samples; bank now {json.dumps(bank.stats()['by_town'])}")
+    if summary.failed:
+        raise typer.Exit(code=1)
