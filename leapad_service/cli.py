@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 
 from leapad_service.cli_memory import accumulate_cmd, db_app, memory_app
-from leapad_service.config import get_settings
+from leapad_service.config import Settings, get_settings
 from leapad_service.decision.registry import agent_names
 from leapad_service.evaluation.cases import CaseSelectionError, expand_cases
 from leapad_service.evaluation.evaluate import evaluate
@@ -28,6 +28,23 @@ app = typer.Typer(help="leapad-service: closed-loop SUMO co-simulation for knowl
 #: the bundled benchmark's test town and its short routes (the paper's Town05 Short counterpart)
 SCENARIOS = Path(__file__).resolve().parent.parent / "sumo_scenarios"
 TEST_TOWN_SHORT = SCENARIOS / "towns" / "grid_signals" / "short"
+
+
+def with_overrides(settings: Settings, *, ego_id: str | None = None, backend: str | None = None,
+                   model: str | None = None, memory: str | None = None, shots: int | None = None,
+                   **heuristic) -> Settings:
+    """Settings with the command line's choices applied (None leaves a setting as configured)."""
+    data = settings.model_dump()
+    if ego_id:
+        data["ego_id"] = ego_id
+    if backend:
+        data["analytic"]["backend"] = backend
+    if memory:
+        data["memory"]["url"] = memory
+    for key, value in {"model": model, "shots": shots, **heuristic}.items():
+        if value is not None:
+            data["heuristic"][key] = value
+    return Settings(**data)
 
 
 def _check_agent(name: str) -> str:
@@ -49,15 +66,13 @@ def eval_cmd(
     backend: Annotated[
         Backend | None, typer.Option(help="Analytic Process backend (default: settings, LEAPAD_ANALYTIC__BACKEND)")
     ] = None,
+    model: Annotated[str | None, typer.Option(help="heuristic: checkpoint folder from `leapad train`")] = None,
+    memory: Annotated[str | None, typer.Option(help="heuristic: memory bank URL")] = None,
+    shots: Annotated[int | None, typer.Option(min=0, help="heuristic: memories retrieved per decision")] = None,
 ) -> None:
     """Score an agent over SUMO cases; writes OUT/results.json, results.csv and results.md."""
-    settings = get_settings()
-    if ego_id:
-        settings = settings.model_copy(update={"ego_id": ego_id})
-    if backend is not None:
-        settings = settings.model_copy(
-            update={"analytic": settings.analytic.model_copy(update={"backend": backend.value})}
-        )
+    settings = with_overrides(get_settings(), ego_id=ego_id, backend=backend.value if backend else None,
+                              model=model, memory=memory, shots=shots)
     try:
         selected = expand_cases(cases)
         store, summary = evaluate(
@@ -99,6 +114,35 @@ def demo_cmd(
             f"{s.is_mean:.1f} ± {s.is_std:.1f} | {s.failed} | {out / name / 'results.md'} |"
         )
     typer.echo("\n".join(rows))
+
+
+@app.command("train")
+def train_cmd(
+    memory: Annotated[str | None, typer.Option(help="memory bank URL (default: settings)")] = None,
+    out: Annotated[Path, typer.Option(help="checkpoint folder to write")] = Path("runs/heuristic"),
+    epochs: Annotated[int, typer.Option(min=1)] = 12,
+    seed: Annotated[int, typer.Option()] = 0,
+    shots: Annotated[int, typer.Option(min=0, help="most memories per training example")] = 3,
+    max_samples: Annotated[int | None, typer.Option(min=10, help="train on this many samples, evenly spaced")] = None,
+    hidden: Annotated[int, typer.Option(min=8)] = 64,
+    untrained: Annotated[bool, typer.Option(help="write a random-weight checkpoint (the no-SFT baseline)")] = False,
+) -> None:
+    """Distil the Heuristic Process from the memory bank (supervised fine-tuning, seeded)."""
+    from leapad_service.cli_memory import open_bank
+    from leapad_service.learning.train import TrainConfig, train, untrained_checkpoint
+
+    cfg = TrainConfig(epochs=epochs, seed=seed, shots=shots, max_samples=max_samples, hidden=hidden)
+    bank = open_bank(memory)
+    if untrained:
+        untrained_checkpoint(out, bank, cfg)
+        typer.echo(f"untrained checkpoint written to {out}")
+        return
+    try:
+        metrics = train(bank, out, cfg, progress=lambda e, n, loss: typer.echo(f"epoch {e}/{n} loss {loss:.4f}"))
+    except ValueError as exc:
+        raise typer.BadParameter(str(exc)) from exc
+    typer.echo(f"checkpoint {out}: {metrics['samples']} samples, {metrics['parameters']} parameters, "
+               f"{metrics['seconds']} s; validation accuracy {metrics['val_accuracy']}")
 
 
 app.add_typer(memory_app, name="memory")

@@ -130,6 +130,19 @@ class MemorySettings(BaseModel):
     refresh_s: float = Field(1.0, ge=0, description="a reader checks the database for others' writes this often [s]")
 
 
+class HeuristicSettings(BaseModel):
+    """The Heuristic Process (System I): a distilled model prompted with retrieved memories."""
+
+    model: str | None = Field(None, description="checkpoint folder written by `leapad train`")
+    shots: int = Field(3, ge=0, le=16, description="memories retrieved per decision (paper's best: 3)")
+    memory_size: int | None = Field(None, ge=0, description="use this many bank samples, evenly spaced (None: all)")
+    memory_town: str | None = Field(None, description="retrieve only memories of this town")
+    exclude_town: str | None = Field(None, description="never retrieve memories of this town")
+    exact_limit: int = Field(
+        2_000, ge=0, description="memories searched exactly up to this many; IVF above (a decision's budget is 1 ms)"
+    )
+
+
 class Settings(BaseSettings):
     """All settings of leapad-service; read from ``LEAPAD_*`` environment variables."""
 
@@ -146,6 +159,7 @@ class Settings(BaseSettings):
     perception: PerceptionSettings = PerceptionSettings()
     analytic: AnalyticSettings = AnalyticSettings()
     memory: MemorySettings = MemorySettings()
+    heuristic: HeuristicSettings = HeuristicSettings()
     sumo_extra_args: list[str] = Field(default_factory=list, description="extra sumo command-line options")
     time_to_teleport_s: float = Field(300.0, description="SUMO --time-to-teleport for background jams")
 

@@ -7,6 +7,7 @@ from collections.abc import Callable
 from leapad_service.config import Settings
 from leapad_service.decision.agent import Agent
 from leapad_service.decision.analytic.agent import AnalyticAgent
+from leapad_service.decision.heuristic import HeuristicAgent
 from leapad_service.decision.reference import AlwaysAccelerateAgent, IdleAgent, SumoExpertAgent
 
 AgentFactory = Callable[[Settings], Agent]
@@ -16,6 +17,7 @@ _FACTORIES: dict[str, AgentFactory] = {
     AlwaysAccelerateAgent.name: lambda settings: AlwaysAccelerateAgent(),
     IdleAgent.name: lambda settings: IdleAgent(),
     AnalyticAgent.name: AnalyticAgent,
+    HeuristicAgent.name: HeuristicAgent,
 }
 
 

@@ -81,6 +81,7 @@ class SampleFilter:
     include_withdrawn: bool = False
     withdrawn_only: bool = False
     town: str | None = None
+    exclude_town: str | None = None
     source: SampleSource | None = None
     decision: str | None = None
     run_id: str | None = None
@@ -98,6 +99,8 @@ class SampleFilter:
                               (SampleRow.run_id, self.run_id)):
             if value is not None:
                 stmt = stmt.where(column == value)
+        if self.exclude_town is not None:
+            stmt = stmt.where(SampleRow.town != self.exclude_town)
         if self.source is not None:
             stmt = stmt.where(SampleRow.source == SampleSource(self.source).value)
         if self.text:
@@ -469,6 +472,20 @@ class MemoryBank:
             for r in rows:
                 yield to_sample(r)
             last = rows[-1].id
+
+    def vectors(self, ids: list[int], chunk: int = 5000) -> np.ndarray:
+        """The stored caption embeddings of ``ids``, in that order (``len(ids) x dim``)."""
+        found: dict[int, np.ndarray] = {}
+        with self._sessions() as s:
+            for start in range(0, len(ids), chunk):
+                part = ids[start:start + chunk]
+                for r in s.execute(select(SampleRow.id, SampleRow.embedding).where(SampleRow.id.in_(part))):
+                    found[r.id] = np.frombuffer(r.embedding, dtype=np.float32)
+        missing = [i for i in ids if i not in found]
+        if missing:
+            raise SampleNotFoundError(f"no memory samples {missing[:5]}")
+        dim = self.bank_encoder()[1] or 0
+        return np.stack([found[i] for i in ids]) if ids else np.zeros((0, dim), dtype=np.float32)
 
     def count(self, filt: SampleFilter = SampleFilter()) -> int:
         """How many samples the filter matches."""

@@ -1,0 +1,123 @@
+"""The Heuristic Process (System I) as an agent: retrieve the top-k memories, let the distilled model decide."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import ClassVar
+
+import numpy as np
+import torch
+
+from leapad_service.config import Settings
+from leapad_service.learning.features import ACTIONS
+from leapad_service.learning.memory_set import MemorySet, scene_arrays
+from leapad_service.learning.train import CheckpointError, load_checkpoint
+from leapad_service.memory.bank import MemoryBank, SampleFilter
+from leapad_service.perception.scene import SceneBuilder
+from leapad_service.schemas import CaseSpec, CriticalObject, Decision, Observation, SceneDescription
+
+_CACHE_LIMIT = 50_000  # distinct captions whose embeddings are kept
+
+
+def key_object(scene: SceneDescription) -> CriticalObject | None:
+    """The object the decision most plausibly hinges on: the nearest with a gap in the path, else the nearest."""
+    in_path = [o for o in scene.objects if o.gap is not None]
+    pool = in_path or scene.objects
+    return min(pool, key=lambda o: o.gap if o.gap is not None else o.distance) if pool else None
+
+
+class HeuristicAgent:
+    """System I: fast decisions from experience; every decision says which memories and object it used."""
+
+    name: ClassVar[str] = "heuristic"
+    native_driver: ClassVar[bool] = False
+    perceives: ClassVar[bool] = True
+
+    def __init__(self, settings: Settings) -> None:
+        hs = settings.heuristic
+        if not hs.model:
+            raise CheckpointError("the heuristic agent needs a model: --model PATH (a `leapad train` checkpoint)")
+        self.model_path = Path(hs.model)
+        self.model, self.vocab, self.meta = load_checkpoint(self.model_path)
+        torch.set_num_threads(1)  # one decision is far too small to share between threads
+        bank = MemoryBank(settings.memory)
+        name, dim = bank.bank_encoder()
+        trained = self.meta.get("bank", {})
+        if name and trained.get("encoder") and (name, dim) != (trained["encoder"], trained["dim"]):
+            raise CheckpointError(f"{self.model_path} was trained on {trained['encoder']} embeddings, the bank "
+                                  f"holds {name}: re-embed the bank or retrain")
+        filt = SampleFilter(town=hs.memory_town, exclude_town=hs.exclude_town)
+        self.memory, _ = MemorySet.from_bank(bank, self.vocab, filt, size=hs.memory_size,
+                                             exact_limit=hs.exact_limit)
+        self.codes = self._encode_memories()
+        self.encoder = bank.encoder
+        bank.close()
+        self.shots = hs.shots
+        self.scenes = SceneBuilder(settings.perception)
+        self._embeddings: dict[str, np.ndarray] = {}
+        self.model_name = f"{self.meta.get('kind')}@{self.model_path.name}"
+
+    def _encode_memories(self, batch: int = 2048) -> torch.Tensor:
+        m = self.memory
+        parts = []
+        with torch.inference_mode():
+            for start in range(0, len(m), batch):
+                sl = slice(start, start + batch)
+                parts.append(self.model.encode({"objects": torch.from_numpy(m.objects[sl]),
+                                                "mask": torch.from_numpy(m.mask[sl]),
+                                                "ego": torch.from_numpy(m.ego[sl]),
+                                                "tokens": torch.from_numpy(m.tokens[sl])}))
+        return torch.cat(parts) if parts else torch.zeros(0, self.model.hidden)
+
+    def reset(self, case: CaseSpec) -> None:
+        """Nothing per episode: the model and memories are fixed while driving."""
+
+    def _embed(self, caption: str) -> np.ndarray:
+        vec = self._embeddings.get(caption)
+        if vec is None:
+            if len(self._embeddings) >= _CACHE_LIMIT:
+                self._embeddings.clear()
+            vec = self._embeddings[caption] = self.encoder.encode([caption])[0]
+        return vec
+
+    def decide(self, observation: Observation) -> Decision:
+        """Describe the scene, retrieve k memories, run the model, and explain the choice."""
+        scene = self.scenes.describe(observation)
+        hits = self.memory.neighbours(self._embed(scene.caption), self.shots)
+        scene_t = {n: torch.from_numpy(a) for n, a in scene_arrays([scene], self.vocab).items()}
+        rows = [r for r, _ in hits]
+        mem_t = {
+            "encoded": self.codes[rows].unsqueeze(0),
+            "decision": torch.from_numpy(self.memory.decisions[rows]).unsqueeze(0),
+            "score": torch.tensor([[s for _, s in hits]], dtype=torch.float32).reshape(1, len(hits)),
+            "present": torch.ones(1, len(hits)),
+        }
+        with torch.inference_mode():
+            logits, attention = self.model(scene_t, mem_t)
+            probs = torch.softmax(logits[0], dim=-1).numpy()
+        action = ACTIONS[int(probs.argmax())]
+        decision = Decision(action=action, reasoning=self._explain(scene, hits, attention[0].numpy(), probs, action),
+                            backend="heuristic", model=self.model_name, scene=scene)
+        obj = key_object(scene)
+        decision.objects = [obj.id] if obj else []
+        return decision
+
+    def _explain(self, scene: SceneDescription, hits, attention: np.ndarray, probs: np.ndarray, action) -> str:
+        lines = []
+        obj = key_object(scene)
+        if obj is not None:
+            where = f"gap {obj.gap:.0f} m" if obj.gap is not None else f"{obj.distance:.0f} m away"
+            state = f" ({obj.state})" if obj.state else ""
+            lines.append(f"Key object: {obj.category.value}{state} {obj.id} in the {obj.lane.value}, {where}.")
+        else:
+            lines.append("No critical objects around.")
+        for j, (row, score) in enumerate(hits):
+            lines.append(
+                f"Memory #{int(self.memory.ids[row])} (similarity {score:.2f}, weight {attention[j]:.2f}): "
+                f"'{self.memory.captions[row]}' -> {ACTIONS[self.memory.decisions[row]].value}."
+            )
+        if not hits:
+            lines.append("No memories retrieved: deciding from the scene alone.")
+        lines.append(f"Ego speed {scene.ego.speed:.1f} m/s, target {scene.ego.target_speed:.1f} m/s. "
+                     f"Decision {action.value} (confidence {probs.max():.2f}).")
+        return "\n".join(lines)

@@ -1,0 +1,128 @@
+"""Turning a scene description (and retrieved memories) into the Heuristic Process's input tensors.
+
+The lightweight model reads the structured scene D (its critical objects with their four attributes, the ego
+state and route context) plus the compressed caption's words, through a vocabulary the project builds from
+its own memory bank. Pure numpy: the same code serves training and the 2 Hz decision path.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from leapad_service.schemas import (
+    CriticalObject,
+    LaneRelation,
+    Manoeuvre,
+    MetaAction,
+    Motion,
+    ObjectCategory,
+    SceneDescription,
+)
+
+#: the Heuristic Process's output vocabulary (the paper's four meta-actions)
+ACTIONS = [MetaAction.AC, MetaAction.DC, MetaAction.IDLE, MetaAction.STOP]
+ACTION_INDEX = {a: i for i, a in enumerate(ACTIONS)}
+MAX_OBJECTS = 12
+MAX_TOKENS = 48
+CATEGORIES = list(ObjectCategory)
+LANES = list(LaneRelation)
+MOTIONS = list(Motion)
+COLOURS = ["red", "yellow", "green", "off"]
+MANOEUVRES = list(Manoeuvre)
+LINK_STATES = ["M", "m", "=", "s", "w", "G", "g", "r", "y", "o", "O", "Z", ""]
+DIST_SCALE = 60.0  # [m] distances are fed divided by this
+SPEED_SCALE = 14.0  # [m/s]
+TTC_CAP = 10.0  # [s]
+
+OBJECT_DIM = len(CATEGORIES) + len(LANES) + len(MOTIONS) + len(COLOURS) + 9
+EGO_DIM = 5 + len(MANOEUVRES) + len(LINK_STATES) + 2
+_TOKEN = re.compile(r"[a-z]+|\d+")
+
+
+def _one_hot(values: list, value) -> list[float]:
+    return [1.0 if v == value else 0.0 for v in values]
+
+
+def object_features(obj: CriticalObject) -> list[float]:
+    """Category, lane, motion, light colour, then scaled distance, box, speed, gap, closing speed and TTC."""
+    box = obj.box
+    gap = obj.gap if obj.gap is not None else DIST_SCALE
+    ttc = min(obj.ttc, TTC_CAP) if obj.ttc is not None else TTC_CAP
+    return [
+        *_one_hot(CATEGORIES, obj.category), *_one_hot(LANES, obj.lane), *_one_hot(MOTIONS, obj.motion),
+        *_one_hot(COLOURS, obj.state),
+        obj.distance / DIST_SCALE,
+        (box.x if box else obj.distance) / DIST_SCALE, (box.y if box else 0.0) / 10.0,
+        obj.speed / SPEED_SCALE, min(gap, DIST_SCALE) / DIST_SCALE, 1.0 if obj.gap is not None else 0.0,
+        obj.closing_speed / SPEED_SCALE, ttc / TTC_CAP, 1.0 if obj.ttc is not None else 0.0,
+    ]
+
+
+def ego_features(scene: SceneDescription) -> list[float]:
+    """Speed, target, limit, junction distance and flags, manoeuvre and the next link's state."""
+    ego, route = scene.ego, scene.route
+    jd = route.junction_distance
+    return [
+        ego.speed / SPEED_SCALE, ego.target_speed / SPEED_SCALE, ego.speed_limit / SPEED_SCALE,
+        min(jd, DIST_SCALE) / DIST_SCALE if jd is not None else 1.0, 1.0 if route.in_junction else 0.0,
+        *_one_hot(MANOEUVRES, route.manoeuvre),
+        *_one_hot(LINK_STATES, route.link_state if route.link_state in LINK_STATES else ""),
+        float(np.sign(route.lane_change)), 1.0 if route.lane_change else 0.0,
+    ]
+
+
+def tokenize(text: str) -> list[str]:
+    """Lower-case words and numbers of a caption."""
+    return _TOKEN.findall(text.lower())
+
+
+@dataclass
+class Vocabulary:
+    """Caption words -> ids, built from the project's own memory bank (0 = padding, 1 = unknown)."""
+
+    tokens: list[str] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self._ids = {t: i + 2 for i, t in enumerate(self.tokens)}
+
+    @classmethod
+    def build(cls, captions: list[str], min_count: int = 1) -> Vocabulary:
+        """Every token seen at least ``min_count`` times, in a stable (sorted) order."""
+        counts: dict[str, int] = {}
+        for caption in captions:
+            for tok in tokenize(caption):
+                counts[tok] = counts.get(tok, 0) + 1
+        return cls(sorted(t for t, c in counts.items() if c >= min_count))
+
+    def __len__(self) -> int:
+        return len(self.tokens) + 2
+
+    def encode(self, text: str) -> np.ndarray:
+        """Fixed-length token ids of ``text``."""
+        ids = [self._ids.get(t, 1) for t in tokenize(text)][:MAX_TOKENS]
+        out = np.zeros(MAX_TOKENS, dtype=np.int64)
+        out[: len(ids)] = ids
+        return out
+
+
+@dataclass
+class SceneTensors:
+    """One scene, ready for the model."""
+
+    objects: np.ndarray  #: MAX_OBJECTS x OBJECT_DIM
+    mask: np.ndarray  #: MAX_OBJECTS, 1 where an object is present
+    ego: np.ndarray  #: EGO_DIM
+    tokens: np.ndarray  #: MAX_TOKENS
+
+
+def scene_tensors(scene: SceneDescription, vocab: Vocabulary) -> SceneTensors:
+    """Features of a scene; the nearest objects first when there are more than fit."""
+    objs = np.zeros((MAX_OBJECTS, OBJECT_DIM), dtype=np.float32)
+    mask = np.zeros(MAX_OBJECTS, dtype=np.float32)
+    for i, obj in enumerate(sorted(scene.objects, key=lambda o: o.distance)[:MAX_OBJECTS]):
+        objs[i] = object_features(obj)
+        mask[i] = 1.0
+    return SceneTensors(objs, mask, np.asarray(ego_features(scene), dtype=np.float32), vocab.encode(scene.caption))

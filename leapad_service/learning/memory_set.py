@@ -1,0 +1,131 @@
+"""A memory bank held in arrays for the Heuristic Process: features, decisions and a retrieval index.
+
+Training and the 2 Hz decision path both need, for a scene, its top-k most similar memories (cosine over the
+caption embeddings, the paper's eqs. 1-2) with their features; loading them once from the bank keeps a
+decision free of database round trips.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from leapad_service.learning.features import (
+    ACTION_INDEX,
+    EGO_DIM,
+    MAX_OBJECTS,
+    MAX_TOKENS,
+    OBJECT_DIM,
+    Vocabulary,
+    scene_tensors,
+)
+from leapad_service.memory.bank import MemoryBank, SampleFilter
+from leapad_service.memory.index import VectorIndex
+from leapad_service.schemas import MemorySample, SceneDescription
+
+
+def evenly_spaced(n_total: int, n: int) -> np.ndarray:
+    """``n`` indices spread evenly over ``range(n_total)`` (the paper's evenly sampled bank sizes)."""
+    if n >= n_total:
+        return np.arange(n_total)
+    return np.unique(np.linspace(0, n_total - 1, n).round().astype(np.int64))
+
+
+@dataclass
+class MemorySet:
+    """Memories as arrays: ids, caption vectors, decisions, cases and stacked scene features."""
+
+    ids: np.ndarray
+    vectors: np.ndarray
+    decisions: np.ndarray
+    cases: np.ndarray
+    captions: list[str]
+    objects: np.ndarray
+    mask: np.ndarray
+    ego: np.ndarray
+    tokens: np.ndarray
+    exact_limit: int = 20_000
+
+    def __post_init__(self) -> None:
+        dim = self.vectors.shape[1] if self.vectors.size else 1
+        self.index = VectorIndex.build(np.arange(len(self.ids)), self.vectors.reshape(-1, dim), dim, self.exact_limit)
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    @classmethod
+    def from_samples(cls, samples: list[MemorySample], vectors: np.ndarray, vocab: Vocabulary,
+                     exact_limit: int = 20_000) -> MemorySet:
+        """Featurise ``samples`` (with their caption ``vectors``, same order)."""
+        n = len(samples)
+        objects = np.zeros((n, MAX_OBJECTS, OBJECT_DIM), dtype=np.float32)
+        mask = np.zeros((n, MAX_OBJECTS), dtype=np.float32)
+        ego = np.zeros((n, EGO_DIM), dtype=np.float32)
+        tokens = np.zeros((n, MAX_TOKENS), dtype=np.int64)
+        for i, s in enumerate(samples):
+            if s.scene is not None:
+                t = scene_tensors(s.scene, vocab)
+                objects[i], mask[i], ego[i], tokens[i] = t.objects, t.mask, t.ego, t.tokens
+            else:
+                tokens[i] = vocab.encode(s.caption)
+        return cls(
+            ids=np.asarray([s.id for s in samples], dtype=np.int64), vectors=np.asarray(vectors, dtype=np.float32),
+            decisions=np.asarray([ACTION_INDEX.get(s.decision, 2) for s in samples], dtype=np.int64),
+            cases=np.asarray([s.case for s in samples]), captions=[s.caption for s in samples],
+            objects=objects, mask=mask, ego=ego, tokens=tokens, exact_limit=exact_limit,
+        )
+
+    @classmethod
+    def from_bank(cls, bank: MemoryBank, vocab: Vocabulary | None = None, filt: SampleFilter = SampleFilter(),
+                  size: int | None = None, exact_limit: int | None = None) -> tuple[MemorySet, Vocabulary]:
+        """The bank's samples (``size`` of them evenly spaced, if given); builds the vocabulary if none."""
+        samples = list(bank.iter_samples(filt))
+        if size is not None:
+            samples = [samples[i] for i in evenly_spaced(len(samples), size)]
+        vectors = bank.vectors([s.id for s in samples])
+        vocab = vocab or Vocabulary.build([s.caption for s in samples])
+        limit = bank.cfg.exact_limit if exact_limit is None else exact_limit
+        return cls.from_samples(samples, vectors, vocab, limit), vocab
+
+    def subset(self, rows: np.ndarray) -> MemorySet:
+        """The memories at ``rows`` (with their own index)."""
+        return MemorySet(
+            ids=self.ids[rows], vectors=self.vectors[rows], decisions=self.decisions[rows], cases=self.cases[rows],
+            captions=[self.captions[i] for i in rows], objects=self.objects[rows], mask=self.mask[rows],
+            ego=self.ego[rows], tokens=self.tokens[rows], exact_limit=self.exact_limit,
+        )
+
+    def neighbours(self, vector: np.ndarray, k: int, exclude_case: str | None = None) -> list[tuple[int, float]]:
+        """(row, cosine) of the ``k`` most similar memories, optionally ignoring one case's own frames."""
+        if k <= 0 or not len(self):
+            return []
+        fetch = k if exclude_case is None else k + 32
+        while True:
+            hits = self.index.search(vector, fetch)
+            if exclude_case is not None:
+                hits = [(i, s) for i, s in hits if self.cases[i] != exclude_case]
+            if len(hits) >= k or fetch >= len(self):
+                return hits[:k]
+            fetch *= 4
+
+    def memory_arrays(self, rows: list[list[tuple[int, float]]], k: int) -> dict[str, np.ndarray]:
+        """Batch arrays (B x k x ...) for the given neighbour lists; absent memories are masked."""
+        b = len(rows)
+        idx = np.zeros((b, k), dtype=np.int64)
+        score = np.zeros((b, k), dtype=np.float32)
+        present = np.zeros((b, k), dtype=np.float32)
+        for i, hits in enumerate(rows):
+            for j, (row, s) in enumerate(hits[:k]):
+                idx[i, j], score[i, j], present[i, j] = row, s, 1.0
+        return {
+            "objects": self.objects[idx], "mask": self.mask[idx] * present[..., None], "ego": self.ego[idx],
+            "tokens": self.tokens[idx], "decision": self.decisions[idx], "score": score, "present": present,
+        }
+
+
+def scene_arrays(scenes: list[SceneDescription], vocab: Vocabulary) -> dict[str, np.ndarray]:
+    """Batch arrays (B x ...) for scenes."""
+    ts = [scene_tensors(s, vocab) for s in scenes]
+    return {"objects": np.stack([t.objects for t in ts]), "mask": np.stack([t.mask for t in ts]),
+            "ego": np.stack([t.ego for t in ts]), "tokens": np.stack([t.tokens for t in ts])}

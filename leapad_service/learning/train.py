@@ -1,0 +1,162 @@
+"""Supervised fine-tuning of the Heuristic Process on the memory bank, seeded and reproducible.
+
+Each training example is a stored sample (scene D -> the Analytic Process's decision S) together with its
+top-k most similar *other* memories (never frames of its own case, which at test time would not be in the
+bank). The number of shots is drawn from 0..k per example, so one model serves every k. A checkpoint is a
+folder with ``model.pt`` and ``checkpoint.json`` (format version, vocabulary, model and training config,
+metrics, the bank it came from).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+import zlib
+from datetime import UTC, datetime
+from pathlib import Path
+
+import numpy as np
+import torch
+from pydantic import BaseModel, Field
+from torch import nn
+
+from leapad_service.learning.features import ACTIONS, Vocabulary
+from leapad_service.learning.memory_set import MemorySet
+from leapad_service.learning.model import HeuristicNet
+from leapad_service.memory.bank import MemoryBank, SampleFilter
+
+CHECKPOINT_VERSION = 1
+
+
+class TrainConfig(BaseModel):
+    """Hyper-parameters of a training run."""
+
+    seed: int = 0
+    epochs: int = 12
+    batch_size: int = 128
+    lr: float = 2e-3
+    weight_decay: float = 1e-4
+    hidden: int = 64
+    shots: int = Field(3, ge=0, description="the most memories a training example sees")
+    val_fraction: float = Field(0.1, ge=0, lt=1, description="share of cases held out for validation")
+    max_samples: int | None = Field(None, description="train on this many samples, evenly spaced (None: all)")
+    town: str | None = Field(None, description="train only on this town's samples")
+    threads: int = 2
+
+
+def _tensors(arrays: dict[str, np.ndarray]) -> dict[str, torch.Tensor]:
+    return {k: torch.from_numpy(np.ascontiguousarray(v)) for k, v in arrays.items()}
+
+
+def _split(cases: np.ndarray, fraction: float) -> np.ndarray:
+    """Boolean mask of validation rows: whole cases, chosen by a stable hash of their path."""
+    return np.array([zlib.crc32(c.encode()) % 1000 < fraction * 1000 for c in cases])
+
+
+def _accuracy(model: HeuristicNet, data: MemorySet, rows: np.ndarray, neigh: list, shots: int) -> float:
+    if not len(rows):
+        return float("nan")
+    model.eval()
+    with torch.inference_mode():
+        scene = _tensors({"objects": data.objects[rows], "mask": data.mask[rows], "ego": data.ego[rows],
+                          "tokens": data.tokens[rows]})
+        mem = _tensors(data.memory_arrays([neigh[i][:shots] for i in rows], shots))
+        logits, _ = model(scene, mem)
+    return float((logits.argmax(-1).numpy() == data.decisions[rows]).mean())
+
+
+def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress=None) -> dict:
+    """Train on ``bank`` and write the checkpoint folder ``out``; returns the metrics."""
+    t0 = time.perf_counter()
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(cfg.threads)
+    rng = np.random.default_rng(cfg.seed)
+    filt = SampleFilter(town=cfg.town)
+    data, vocab = MemorySet.from_bank(bank, filt=filt, size=cfg.max_samples)
+    if len(data) < 10:
+        raise ValueError(f"the bank holds {len(data)} usable samples; train needs at least 10")
+    val = _split(data.cases, cfg.val_fraction)
+    train_rows, val_rows = np.flatnonzero(~val), np.flatnonzero(val)
+    if not len(train_rows):
+        raise ValueError("every case landed in the validation split: lower val_fraction")
+    # Memories come from the training rows only, and never from the example's own case.
+    memory = data.subset(train_rows)
+    neigh = [memory.neighbours(data.vectors[i], cfg.shots, exclude_case=data.cases[i]) for i in range(len(data))]
+    model = HeuristicNet(len(vocab), cfg.hidden)
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    counts = np.bincount(data.decisions[train_rows], minlength=len(ACTIONS)).astype(np.float32)
+    weights = torch.from_numpy(counts.sum() / np.maximum(counts, 1.0) / len(ACTIONS)).clamp(max=5.0)
+    loss_fn = nn.CrossEntropyLoss(weight=weights)
+    history = []
+    for epoch in range(cfg.epochs):
+        model.train()
+        order = rng.permutation(train_rows)
+        total = 0.0
+        for start in range(0, len(order), cfg.batch_size):
+            rows = order[start:start + cfg.batch_size]
+            shots = rng.integers(0, cfg.shots + 1, size=len(rows))
+            scene = _tensors({"objects": data.objects[rows], "mask": data.mask[rows], "ego": data.ego[rows],
+                              "tokens": data.tokens[rows]})
+            mem = _tensors(memory.memory_arrays([neigh[i][:n] for i, n in zip(rows, shots)], cfg.shots))
+            logits, _ = model(scene, mem)
+            loss = loss_fn(logits, torch.from_numpy(data.decisions[rows]))
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            total += float(loss.detach()) * len(rows)
+        history.append(round(total / len(train_rows), 4))
+        if progress:
+            progress(epoch + 1, cfg.epochs, history[-1])
+    metrics = {
+        "train_loss": history,
+        "train_accuracy": round(_accuracy(model, data, train_rows, neigh, cfg.shots), 4),
+        "val_accuracy": {f"{k}_shots": round(_accuracy(model, data, val_rows, neigh, k), 4)
+                         for k in range(cfg.shots + 1)},
+        "samples": len(data), "train_samples": int(len(train_rows)), "val_samples": int(len(val_rows)),
+        "decisions": {a.value: int(c) for a, c in zip(ACTIONS, np.bincount(data.decisions, minlength=4))},
+        "seconds": round(time.perf_counter() - t0, 2),
+        "parameters": sum(p.numel() for p in model.parameters()),
+    }
+    save_checkpoint(out, model, vocab, cfg, metrics, bank)
+    return metrics
+
+
+def save_checkpoint(out: Path, model: HeuristicNet, vocab: Vocabulary, cfg: TrainConfig, metrics: dict,
+                    bank: MemoryBank) -> None:
+    """Write ``out/model.pt`` and ``out/checkpoint.json``."""
+    out.mkdir(parents=True, exist_ok=True)
+    torch.save(model.state_dict(), out / "model.pt")
+    name, dim = bank.bank_encoder()
+    meta = {
+        "version": CHECKPOINT_VERSION, "created": datetime.now(UTC).isoformat(), "kind": "leapad-heuristic-net",
+        "hidden": model.hidden, "vocabulary": vocab.tokens, "config": cfg.model_dump(), "metrics": metrics,
+        "bank": {"url": bank.cfg.url, "revision": bank.revision(), "encoder": name, "dim": dim},
+    }
+    (out / "checkpoint.json").write_text(json.dumps(meta, indent=2) + "\n")
+
+
+class CheckpointError(ValueError):
+    """A checkpoint folder that cannot be loaded; the message says why."""
+
+
+def load_checkpoint(path: Path) -> tuple[HeuristicNet, Vocabulary, dict]:
+    """Model (in eval mode), vocabulary and metadata of a checkpoint folder."""
+    meta_path, weights = path / "checkpoint.json", path / "model.pt"
+    if not meta_path.is_file() or not weights.is_file():
+        raise CheckpointError(f"{path} is not a heuristic checkpoint (needs checkpoint.json and model.pt)")
+    meta = json.loads(meta_path.read_text())
+    if meta.get("version") != CHECKPOINT_VERSION or meta.get("kind") != "leapad-heuristic-net":
+        raise CheckpointError(f"{path}: checkpoint format {meta.get('kind')} v{meta.get('version')} is not "
+                              f"leapad-heuristic-net v{CHECKPOINT_VERSION}")
+    vocab = Vocabulary(meta["vocabulary"])
+    model = HeuristicNet(len(vocab), meta["hidden"])
+    model.load_state_dict(torch.load(weights, map_location="cpu", weights_only=True))
+    model.eval()
+    return model, vocab, meta
+
+
+def untrained_checkpoint(out: Path, bank: MemoryBank, cfg: TrainConfig) -> None:
+    """A checkpoint with the architecture and vocabulary but random weights (the "no SFT" baseline)."""
+    torch.manual_seed(cfg.seed)
+    _, vocab = MemorySet.from_bank(bank, size=cfg.max_samples)
+    save_checkpoint(out, HeuristicNet(len(vocab), cfg.hidden), vocab, cfg, {"untrained": True}, bank)
