@@ -8,6 +8,7 @@ from typing import Annotated
 
 import typer
 
+from leapad_service.cli_experiments import experiment_app
 from leapad_service.cli_memory import accumulate_cmd, db_app, memory_app
 from leapad_service.config import Settings, get_settings
 from leapad_service.decision.registry import agent_names
@@ -146,6 +147,7 @@ def train_cmd(
 
 
 app.add_typer(memory_app, name="memory")
+app.add_typer(experiment_app, name="experiment")
 app.add_typer(db_app, name="db")
 app.command("accumulate")(accumulate_cmd)
 

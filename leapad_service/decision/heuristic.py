@@ -6,10 +6,10 @@ from pathlib import Path
 from typing import ClassVar
 
 import numpy as np
-import torch
 
 from leapad_service.config import Settings
 from leapad_service.learning.features import ACTIONS
+from leapad_service.learning.inference import NumpyHeuristic
 from leapad_service.learning.memory_set import MemorySet, scene_arrays
 from leapad_service.learning.train import CheckpointError, load_checkpoint
 from leapad_service.memory.bank import MemoryBank, SampleFilter
@@ -39,7 +39,6 @@ class HeuristicAgent:
             raise CheckpointError("the heuristic agent needs a model: --model PATH (a `leapad train` checkpoint)")
         self.model_path = Path(hs.model)
         self.model, self.vocab, self.meta = load_checkpoint(self.model_path)
-        torch.set_num_threads(1)  # one decision is far too small to share between threads
         bank = MemoryBank(settings.memory)
         name, dim = bank.bank_encoder()
         trained = self.meta.get("bank", {})
@@ -49,6 +48,7 @@ class HeuristicAgent:
         filt = SampleFilter(town=hs.memory_town, exclude_town=hs.exclude_town)
         self.memory, _ = MemorySet.from_bank(bank, self.vocab, filt, size=hs.memory_size,
                                              exact_limit=hs.exact_limit)
+        self.net = NumpyHeuristic(self.model)
         self.codes = self._encode_memories()
         self.encoder = bank.encoder
         bank.close()
@@ -57,17 +57,11 @@ class HeuristicAgent:
         self._embeddings: dict[str, np.ndarray] = {}
         self.model_name = f"{self.meta.get('kind')}@{self.model_path.name}"
 
-    def _encode_memories(self, batch: int = 2048) -> torch.Tensor:
+    def _encode_memories(self, batch: int = 2048) -> np.ndarray:
         m = self.memory
-        parts = []
-        with torch.inference_mode():
-            for start in range(0, len(m), batch):
-                sl = slice(start, start + batch)
-                parts.append(self.model.encode({"objects": torch.from_numpy(m.objects[sl]),
-                                                "mask": torch.from_numpy(m.mask[sl]),
-                                                "ego": torch.from_numpy(m.ego[sl]),
-                                                "tokens": torch.from_numpy(m.tokens[sl])}))
-        return torch.cat(parts) if parts else torch.zeros(0, self.model.hidden)
+        parts = [self.net.encode(m.objects[i:i + batch], m.mask[i:i + batch], m.ego[i:i + batch],
+                                 m.tokens[i:i + batch]) for i in range(0, len(m), batch)]
+        return np.concatenate(parts) if parts else np.zeros((0, self.net.hidden), dtype=np.float32)
 
     def reset(self, case: CaseSpec) -> None:
         """Nothing per episode: the model and memories are fixed while driving."""
@@ -84,19 +78,15 @@ class HeuristicAgent:
         """Describe the scene, retrieve k memories, run the model, and explain the choice."""
         scene = self.scenes.describe(observation)
         hits = self.memory.neighbours(self._embed(scene.caption), self.shots)
-        scene_t = {n: torch.from_numpy(a) for n, a in scene_arrays([scene], self.vocab).items()}
         rows = [r for r, _ in hits]
-        mem_t = {
-            "encoded": self.codes[rows].unsqueeze(0),
-            "decision": torch.from_numpy(self.memory.decisions[rows]).unsqueeze(0),
-            "score": torch.tensor([[s for _, s in hits]], dtype=torch.float32).reshape(1, len(hits)),
-            "present": torch.ones(1, len(hits)),
-        }
-        with torch.inference_mode():
-            logits, attention = self.model(scene_t, mem_t)
-            probs = torch.softmax(logits[0], dim=-1).numpy()
+        logits, attention = self.net.forward(
+            scene_arrays([scene], self.vocab), self.codes[rows], self.memory.decisions[rows],
+            np.asarray([s for _, s in hits], dtype=np.float32),
+        )
+        probs = np.exp(logits - logits.max())
+        probs /= probs.sum()
         action = ACTIONS[int(probs.argmax())]
-        decision = Decision(action=action, reasoning=self._explain(scene, hits, attention[0].numpy(), probs, action),
+        decision = Decision(action=action, reasoning=self._explain(scene, hits, attention, probs, action),
                             backend="heuristic", model=self.model_name, scene=scene)
         obj = key_object(scene)
         decision.objects = [obj.id] if obj else []

@@ -7,7 +7,6 @@ from collections.abc import Callable
 from leapad_service.config import Settings
 from leapad_service.decision.agent import Agent
 from leapad_service.decision.analytic.agent import AnalyticAgent
-from leapad_service.decision.heuristic import HeuristicAgent
 from leapad_service.decision.reference import AlwaysAccelerateAgent, IdleAgent, SumoExpertAgent
 
 AgentFactory = Callable[[Settings], Agent]
@@ -17,8 +16,15 @@ _FACTORIES: dict[str, AgentFactory] = {
     AlwaysAccelerateAgent.name: lambda settings: AlwaysAccelerateAgent(),
     IdleAgent.name: lambda settings: IdleAgent(),
     AnalyticAgent.name: AnalyticAgent,
-    HeuristicAgent.name: HeuristicAgent,
+    "heuristic": lambda settings: _heuristic(settings),
 }
+
+
+def _heuristic(settings: Settings) -> Agent:
+    # imported on demand: torch takes seconds to load and most commands never need it
+    from leapad_service.decision.heuristic import HeuristicAgent
+
+    return HeuristicAgent(settings)
 
 
 class UnknownAgentError(ValueError):

@@ -1,0 +1,169 @@
+"""``leapad experiment ...``: the paper's experiments on the bundled benchmark, one command each."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from leapad_service.config import get_settings
+
+experiment_app = typer.Typer(help="The paper's experiments (Tables 3-5, speed) on the test town.",
+                             no_args_is_help=True)
+
+SCENARIOS = Path(__file__).resolve().parent.parent / "sumo_scenarios"
+TEST_TOWN = "grid_signals"
+
+Model = Annotated[str | None, typer.Option(help="heuristic checkpoint (default: settings)")]
+Memory = Annotated[str | None, typer.Option(help="memory bank URL (default: settings)")]
+Out = Annotated[Path | None, typer.Option(help="output folder (default: runs/experiments/NAME)")]
+Seeds = Annotated[int, typer.Option(min=1, help="SUMO seeds per condition (1..N)")]
+Workers = Annotated[int, typer.Option(min=1, help="parallel SUMO worker processes")]
+Cases = Annotated[list[str] | None, typer.Option("--cases", help="cases (default: the test town's short routes)")]
+
+
+def _base(model, memory):
+    from leapad_service.cli import with_overrides
+
+    settings = with_overrides(get_settings(), model=model, memory=memory)
+    if not settings.heuristic.model:
+        raise typer.BadParameter("give the heuristic checkpoint with --model (see `leapad train`)")
+    return settings
+
+
+def _cases(cases):
+    from leapad_service.evaluation.cases import expand_cases
+
+    return expand_cases(cases or [str(SCENARIOS / "towns" / TEST_TOWN / "short")])
+
+
+def _show(out: Path) -> None:
+    typer.echo((out / "table.md").read_text())
+    typer.echo(f"table {out / 'table.md'}, plot {out / 'plot.png'}, data {out / 'summary.json'}")
+
+
+@experiment_app.command("shots")
+def shots_cmd(model: Model = None, memory: Memory = None, out: Out = None, seeds: Seeds = 3, workers: Workers = 2,
+              cases: Cases = None) -> None:
+    """Table 3: the heuristic with 0, 1, 2, 3 shots and the full bank."""
+    from leapad_service.learning.experiments import run_conditions, shots_conditions, write_report
+
+    out = out or Path("runs/experiments/shots")
+    rows = run_conditions("shots", shots_conditions(_base(model, memory), [0, 1, 2, 3]), _cases(cases),
+                          list(range(1, seeds + 1)), out, workers)
+    write_report("shots", rows, out, {"0": 51.8, "1": 65.0, "2": 71.2, "3": 72.3})
+    _show(out)
+
+
+@experiment_app.command("memory-size")
+def memory_size_cmd(model: Model = None, memory: Memory = None, out: Out = None, seeds: Seeds = 3,
+                    workers: Workers = 2, cases: Cases = None,
+                    sizes: Annotated[list[int] | None, typer.Option("--size", help="bank sizes")] = None,
+                    shots: Annotated[int, typer.Option(min=0)] = 3) -> None:
+    """Table 4: banks of 0, 90, 900, 9000 samples evenly sampled from the full bank, 3 shots."""
+    from leapad_service.learning.experiments import memory_size_conditions, run_conditions, write_report
+
+    out = out or Path("runs/experiments/memory-size")
+    rows = run_conditions("memory-size", memory_size_conditions(_base(model, memory), sizes or [0, 90, 900, 9000],
+                                                                shots),
+                          _cases(cases), list(range(1, seeds + 1)), out, workers)
+    write_report("memory-size", rows, out, {"0": 51.8, "90": 60.7, "900": 66.7, "9000": 72.3})
+    _show(out)
+
+
+@experiment_app.command("generalization")
+def generalization_cmd(model: Model = None, memory: Memory = None, out: Out = None, seeds: Seeds = 2,
+                       workers: Workers = 2, cases: Cases = None) -> None:
+    """Table 5: memory from the other towns vs the test town itself, few-shot on/off, SFT on/off.
+
+    The test town's own memory is accumulated by the Analytic Process on its long routes (never the evaluated
+    short ones); the no-SFT model has the same architecture and vocabulary with random weights.
+    """
+    from leapad_service.cli_memory import open_bank
+    from leapad_service.learning.accumulate import accumulate
+    from leapad_service.learning.experiments import Condition, heuristic_settings, run_conditions
+    from leapad_service.learning.train import TrainConfig, untrained_checkpoint
+    from leapad_service.evaluation.cases import expand_cases
+
+    base = _base(model, memory)
+    out = out or Path("runs/experiments/generalization")
+    out.mkdir(parents=True, exist_ok=True)
+    test_url = f"sqlite:///{(out / 'test_town_bank.db').resolve()}"
+    test_bank = open_bank(test_url)
+    if test_bank.count() == 0:
+        accumulate(expand_cases([str(SCENARIOS / "towns" / TEST_TOWN / "long")]), test_bank, base,
+                   out / "test_town_accumulation", run_id="generalization", workers=workers)
+    test_bank.close()
+    untrained = out / "untrained_model"
+    if not (untrained / "model.pt").exists():
+        untrained_checkpoint(untrained, open_bank(base.memory.url), TrainConfig())
+    conditions = []
+    for mem_label, mem_url, exclude in (("other towns", base.memory.url, TEST_TOWN), ("test town", test_url, None)):
+        for sft, path in (("SFT", base.heuristic.model), ("no SFT", str(untrained))):
+            for shots in (3, 0):
+                s = heuristic_settings(base, model=path, shots=shots, exclude_town=exclude)
+                s = s.model_copy(update={"memory": s.memory.model_copy(update={"url": mem_url})})
+                conditions.append(Condition(f"{mem_label}, {sft}, {shots} shots", "heuristic", s))
+    run_conditions("generalization", conditions, _cases(cases), list(range(1, seeds + 1)), out, workers)
+    _show(out)
+
+
+@experiment_app.command("speed")
+def speed_cmd(model: Model = None, memory: Memory = None, out: Out = None, cases: Cases = None,
+              episodes: Annotated[int, typer.Option(min=1, help="test-town episodes whose scenes are replayed")] = 3,
+              llm: Annotated[bool, typer.Option(help="also time the llm backend (LEAPAD_ANALYTIC__LLM__*)")] = False
+              ) -> None:
+    """Decision latency (p50/p99, retrieval included) of the heuristic vs the analytic backends on the same
+    scenes, recorded from closed-loop episodes and replayed to each decision maker in this process."""
+    from leapad_service.decision.analytic.agent import AnalyticAgent
+    from leapad_service.decision.heuristic import HeuristicAgent
+    from leapad_service.learning.experiments import ObservationRecorder, time_decisions
+    from leapad_service.sim.case import load_case
+    from leapad_service.sim.episode import run_episode
+
+    base = _base(model, memory)
+    out = out or Path("runs/experiments/speed")
+    out.mkdir(parents=True, exist_ok=True)
+    recorder = ObservationRecorder(AnalyticAgent(base))
+    for case in _cases(cases)[:episodes]:
+        run_episode(load_case(case, ego_id=base.ego_id), recorder, base, base.seed)
+    agents = {"heuristic": HeuristicAgent(base), "analytic (rules)": AnalyticAgent(base)}
+    if llm:
+        agents["analytic (llm)"] = AnalyticAgent(base.model_copy(update={
+            "analytic": base.analytic.model_copy(update={"backend": "llm"})}))
+    timing = time_decisions(agents, recorder.observations)
+    lines = ["# Experiment: speed", "", f"{len(recorder.observations)} scenes from {episodes} test-town episodes, "
+             "replayed to each decision maker", "", "| decision maker | decisions | mean ms | p50 ms | p99 ms |",
+             "|---|---:|---:|---:|---:|"]
+    lines += [f"| {k} | {v['decisions']} | {v['mean_ms']:.3f} | {v['p50_ms']:.3f} | {v['p99_ms']:.3f} |"
+              for k, v in timing.items()]
+    ratio = timing["analytic (rules)"]["p50_ms"] / timing["heuristic"]["p50_ms"]
+    lines += ["", f"p50 ratio analytic (rules) / heuristic: {ratio:.2f}"]
+    if llm:
+        lines.append(f"p50 ratio analytic (llm) / heuristic: "
+                     f"{timing['analytic (llm)']['p50_ms'] / timing['heuristic']['p50_ms']:.1f}")
+    (out / "table.md").write_text("\n".join(lines) + "\n")
+    (out / "summary.json").write_text(json.dumps(timing, indent=2))
+    _plot_speed(timing, out / "plot.png")
+    typer.echo("\n".join(lines))
+
+
+def _plot_speed(timing: dict, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 3.2), dpi=120)
+    labels = list(timing)
+    ax.bar(labels, [timing[k]["p50_ms"] for k in labels], color="#55A868", label="p50")
+    ax.scatter(labels, [timing[k]["p99_ms"] for k in labels], color="#C44E52", zorder=3, label="p99")
+    ax.set_ylabel("decision latency [ms]")
+    ax.set_yscale("log")
+    ax.legend()
+    ax.set_title("decision latency, same scenes")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

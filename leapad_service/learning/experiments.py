@@ -1,0 +1,143 @@
+"""The paper's experiments on our benchmark (Tables 3-5 and the speed comparison), each one command.
+
+Every condition is evaluated on the test town's short routes for several SUMO seeds in parallel workers;
+each writes a normal results directory (so ``--resume`` continues an interrupted experiment), and the
+experiment writes ``table.md``, ``summary.json`` and ``plot.png``.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import statistics
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from leapad_service.config import Settings
+from leapad_service.evaluation.evaluate import evaluate
+
+
+@dataclass
+class Condition:
+    """One column of an experiment: an agent with its settings."""
+
+    label: str
+    agent: str
+    settings: Settings
+
+
+def _slug(label: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", label.lower()).strip("-")
+
+
+def run_conditions(
+    name: str, conditions: list[Condition], cases: list[str], seeds: list[int], out: Path, workers: int,
+    progress: bool = True,
+) -> list[dict]:
+    """Evaluate every condition for every seed; returns one row per condition (mean and std over seeds)."""
+    rows = []
+    for cond in conditions:
+        per_seed = []
+        for seed in seeds:
+            _, s = evaluate(cases, cond.agent, out / _slug(cond.label) / f"seed{seed}", cond.settings,
+                            workers=workers, seed=seed, resume=True, progress=progress)
+            per_seed.append({"seed": seed, "ds": s.ds_mean, "rc": s.rc_mean, "is": s.is_mean, "failed": s.failed,
+                             "infractions": s.infractions})
+        row = {"condition": cond.label, "seeds": per_seed}
+        for key in ("ds", "rc", "is"):
+            values = [p[key] for p in per_seed]
+            row[f"{key}_mean"] = round(statistics.fmean(values), 2)
+            row[f"{key}_std"] = round(statistics.pstdev(values), 2) if len(values) > 1 else 0.0
+        rows.append(row)
+    write_report(name, rows, out)
+    return rows
+
+
+def write_report(name: str, rows: list[dict], out: Path, reference: dict[str, float] | None = None) -> None:
+    """table.md, summary.json and a bar plot of DS with its std over seeds."""
+    out.mkdir(parents=True, exist_ok=True)
+    lines = [f"# Experiment: {name}", "", "| condition | DS | RC | IS | seeds |", "|---|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r['condition']} | {r['ds_mean']:.1f} ± {r['ds_std']:.1f} | {r['rc_mean']:.1f} ± "
+                     f"{r['rc_std']:.1f} | {r['is_mean']:.1f} ± {r['is_std']:.1f} | {len(r['seeds'])} |")
+    if reference:
+        lines += ["", "Paper (DS): " + ", ".join(f"{k} {v}" for k, v in reference.items())]
+    (out / "table.md").write_text("\n".join(lines) + "\n")
+    (out / "summary.json").write_text(json.dumps({"experiment": name, "rows": rows, "paper": reference}, indent=2))
+    plot_rows(name, rows, out / "plot.png")
+
+
+def plot_rows(title: str, rows: list[dict], path: Path) -> None:
+    """Bar chart of mean DS per condition with the std over seeds."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(max(4.0, 1.2 * len(rows) + 1.5), 3.6), dpi=120)
+    x = np.arange(len(rows))
+    ax.bar(x, [r["ds_mean"] for r in rows], yerr=[r["ds_std"] for r in rows], capsize=4, color="#4C72B0")
+    ax.set_xticks(x, [r["condition"] for r in rows], rotation=20, ha="right", fontsize=8)
+    ax.set_ylabel("Driving Score")
+    ax.set_ylim(0, 105)
+    ax.set_title(title)
+    for xi, r in zip(x, rows):
+        ax.text(xi, r["ds_mean"] + 2, f"{r['ds_mean']:.1f}", ha="center", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def heuristic_settings(base: Settings, **heuristic) -> Settings:
+    """``base`` with some heuristic settings changed."""
+    data = base.model_dump()
+    data["heuristic"].update(heuristic)
+    return Settings(**data)
+
+
+def shots_conditions(base: Settings, shots: list[int]) -> list[Condition]:
+    """Table 3: 0..3 shots with the full bank."""
+    return [Condition(f"{k} shots", "heuristic", heuristic_settings(base, shots=k)) for k in shots]
+
+
+def memory_size_conditions(base: Settings, sizes: list[int], shots: int) -> list[Condition]:
+    """Table 4: banks of several sizes, evenly sampled from the full one."""
+    return [Condition(f"memory {n}", "heuristic",
+                      heuristic_settings(base, memory_size=n, shots=shots if n else 0)) for n in sizes]
+
+
+def time_decisions(agents: dict[str, object], observations: list) -> dict[str, dict[str, float]]:
+    """Wall time of each agent's decide() over the same observations, sequentially in this process."""
+    out = {}
+    for label, agent in agents.items():
+        lat = []
+        for obs in observations:
+            t0 = time.perf_counter()
+            agent.decide(obs)
+            lat.append((time.perf_counter() - t0) * 1000.0)
+        a = np.asarray(lat)
+        out[label] = {"decisions": int(a.size), "mean_ms": round(float(a.mean()), 4),
+                      "p50_ms": round(float(np.percentile(a, 50)), 4), "p99_ms": round(float(np.percentile(a, 99)), 4)}
+    return out
+
+
+class ObservationRecorder:
+    """Drives like the Analytic Process and keeps every observation, to replay the same scenes to others."""
+
+    name = "analytic"
+    native_driver = False
+    perceives = True
+
+    def __init__(self, inner) -> None:
+        self.inner = inner
+        self.observations: list = []
+
+    def reset(self, case) -> None:
+        self.inner.reset(case)
+
+    def decide(self, observation):
+        self.observations.append(observation)
+        return self.inner.decide(observation)

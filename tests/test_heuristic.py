@@ -1,0 +1,95 @@
+"""The Heuristic Process: training is seeded and reproducible, inference matches, the agent drives SUMO."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from leapad_service.config import MemorySettings, Settings
+from leapad_service.learning.accumulate import accumulate
+from leapad_service.learning.inference import NumpyHeuristic
+from leapad_service.learning.memory_set import MemorySet, evenly_spaced
+from leapad_service.learning.train import CheckpointError, TrainConfig, load_checkpoint, train, untrained_checkpoint
+from leapad_service.memory.bank import MemoryBank
+
+pytestmark = pytest.mark.sumo
+
+
+@pytest.fixture(scope="module")
+def small_bank(constructed_cases, tmp_path_factory):
+    root = tmp_path_factory.mktemp("heuristic")
+    url = f"sqlite:///{root / 'bank.db'}"
+    bank = MemoryBank(MemorySettings(url=url))
+    cases = [str(constructed_cases[c]) for c in ("pedestrian", "red_light", "stop_sign", "signalized", "rear_end")]
+    accumulate(cases, bank, Settings(scoring={"blocked_time_s": 40.0}), root / "drive", run_id="t", workers=2,
+               progress=False)
+    assert bank.count() > 50
+    return bank, root
+
+
+def test_training_is_reproducible_and_writes_a_versioned_checkpoint(small_bank):
+    bank, root = small_bank
+    cfg = TrainConfig(epochs=3, seed=7, val_fraction=0.0)
+    m1 = train(bank, root / "a", cfg)
+    m2 = train(bank, root / "b", cfg)
+    w1 = torch.load(root / "a" / "model.pt", weights_only=True)
+    w2 = torch.load(root / "b" / "model.pt", weights_only=True)
+    assert all(torch.equal(w1[k], w2[k]) for k in w1)
+    assert m1["train_loss"] == m2["train_loss"] and len(m1["train_loss"]) == 3
+    meta = json.loads((root / "a" / "checkpoint.json").read_text())
+    assert meta["version"] == 1 and meta["config"]["seed"] == 7 and meta["vocabulary"]
+    assert meta["bank"]["encoder"].startswith("wordllama") and meta["metrics"]["samples"] == bank.count()
+    other = train(bank, root / "c", TrainConfig(epochs=3, seed=8, val_fraction=0.0))
+    assert other["train_loss"] != m1["train_loss"]
+
+
+def test_numpy_inference_matches_the_torch_model(small_bank):
+    bank, root = small_bank
+    train(bank, root / "n", TrainConfig(epochs=2, seed=1, val_fraction=0.0))
+    model, vocab, _ = load_checkpoint(root / "n")
+    data, _ = MemorySet.from_bank(bank, vocab)
+    net = NumpyHeuristic(model)
+    rows = np.arange(min(20, len(data)))
+    codes = net.encode(data.objects, data.mask, data.ego, data.tokens)
+    with torch.inference_mode():
+        torch_codes = model.encode({k: torch.from_numpy(getattr(data, k)) for k in ("objects", "mask", "ego", "tokens")})
+    np.testing.assert_allclose(codes, torch_codes.numpy(), rtol=1e-4, atol=1e-5)
+    for i in rows:
+        hits = data.neighbours(data.vectors[i], 3)
+        scene = {k: getattr(data, k)[i:i + 1] for k in ("objects", "mask", "ego", "tokens")}
+        idx = [r for r, _ in hits]
+        logits, att = net.forward(scene, codes[idx], data.decisions[idx], np.asarray([s for _, s in hits], np.float32))
+        mem = {k: torch.from_numpy(v) for k, v in data.memory_arrays([hits], 3).items()}
+        with torch.inference_mode():
+            t_logits, t_att = model({k: torch.from_numpy(v) for k, v in scene.items()}, mem)
+        np.testing.assert_allclose(logits, t_logits[0].numpy(), rtol=1e-4, atol=1e-4)
+        np.testing.assert_allclose(att, t_att[0].numpy()[: len(hits)], rtol=1e-4, atol=1e-5)
+
+
+def test_heuristic_agent_drives_with_grounded_reasoning(small_bank, constructed_cases, tmp_path):
+    bank, root = small_bank
+    train(bank, root / "drive_model", TrainConfig(epochs=8, seed=0, val_fraction=0.0))
+    out = tmp_path / "eval"
+    proc = subprocess.run([sys.executable, "-m", "leapad_service.cli", "eval", str(constructed_cases["clean"]),
+                           "--agent", "heuristic", "--model", str(root / "drive_model"), "--memory", bank.cfg.url,
+                           "--shots", "2", "--out", str(out)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    case = json.loads((out / "results.json").read_text())["cases"][0]
+    assert case["status"] == "scored" and case["decisions"] > 0
+    frames = [json.loads(line) for f in (out / "frames").iterdir() for line in f.read_text().splitlines()]
+    assert {f["backend"] for f in frames} == {"heuristic"}
+    assert all(f["reasoning"].count("Memory #") == 2 for f in frames)
+    assert all("Decision " in f["reasoning"] for f in frames)
+
+
+def test_untrained_and_broken_checkpoints(small_bank, tmp_path):
+    bank, _ = small_bank
+    untrained_checkpoint(tmp_path / "u", bank, TrainConfig(seed=3))
+    model, vocab, meta = load_checkpoint(tmp_path / "u")
+    assert meta["metrics"] == {"untrained": True} and len(vocab) > 2
+    with pytest.raises(CheckpointError, match="not a heuristic checkpoint"):
+        load_checkpoint(tmp_path / "nothing")
+    assert list(evenly_spaced(10, 4)) == [0, 3, 6, 9] and list(evenly_spaced(3, 5)) == [0, 1, 2]
