@@ -101,7 +101,7 @@ def agents_cmd() -> None:
 def demo_cmd(
     out: Annotated[Path, typer.Option(help="where the runs are written")] = Path("runs/demo"),
     workers: Annotated[int, typer.Option(min=1, help="parallel SUMO worker processes")] = 2,
-    agents: Annotated[list[str], typer.Option("--agent", help="agents to compare")] = ["sumo", "always-ac", "idle"],
+    agents: Annotated[list[str], typer.Option("--agent", help="agents to compare")] = ["sumo", "always-ac", "analytic"],
 ) -> None:
     """The main job: closed-loop runs of the agents on the test town's short routes, and a DS/RC/IS table."""
     settings = get_settings()
@@ -144,6 +144,28 @@ def train_cmd(
         raise typer.BadParameter(str(exc)) from exc
     typer.echo(f"checkpoint {out}: {metrics['samples']} samples, {metrics['parameters']} parameters, "
                f"{metrics['seconds']} s; validation accuracy {metrics['val_accuracy']}")
+
+
+@app.command("train-lm")
+def train_lm_cmd(
+    data: Annotated[Path, typer.Option(help="chat JSONL from `leapad memory export`", exists=True, dir_okay=False)],
+    base: Annotated[Path, typer.Option(help="local Hugging Face causal-LM folder (model + tokenizer)", exists=True)],
+    out: Annotated[Path, typer.Option(help="folder for the fine-tuned model")] = Path("runs/heuristic-lm"),
+    epochs: Annotated[int, typer.Option(min=1)] = 1,
+    lr: Annotated[float, typer.Option()] = 5e-5,
+    batch_size: Annotated[int, typer.Option(min=1)] = 4,
+    max_length: Annotated[int, typer.Option(min=16)] = 1024,
+    seed: Annotated[int, typer.Option()] = 0,
+) -> None:
+    """Supervised fine-tuning of a real small language model (the paper used Qwen1.5-1.8B) on a bank export."""
+    from leapad_service.learning.hf import train_hf
+
+    try:
+        m = train_hf(data, base, out, epochs=epochs, lr=lr, batch_size=batch_size, max_length=max_length, seed=seed)
+    except (ValueError, OSError) as exc:
+        raise typer.BadParameter(str(exc)) from exc
+    typer.echo(f"fine-tuned {m['examples']} examples, {m['steps']} steps in {m['seconds']} s: loss "
+               f"{m['first_loss']:.3f} -> {m['last_loss']:.3f}; saved to {out} (use --agent heuristic-lm --model {out})")
 
 
 app.add_typer(memory_app, name="memory")

@@ -17,6 +17,7 @@ _FACTORIES: dict[str, AgentFactory] = {
     IdleAgent.name: lambda settings: IdleAgent(),
     AnalyticAgent.name: AnalyticAgent,
     "heuristic": lambda settings: _heuristic(settings),
+    "heuristic-lm": lambda settings: _heuristic_lm(settings),
 }
 
 
@@ -25,6 +26,12 @@ def _heuristic(settings: Settings) -> Agent:
     from leapad_service.decision.heuristic import HeuristicAgent
 
     return HeuristicAgent(settings)
+
+
+def _heuristic_lm(settings: Settings) -> Agent:
+    from leapad_service.decision.heuristic_llm import LanguageModelHeuristicAgent
+
+    return LanguageModelHeuristicAgent(settings)
 
 
 class UnknownAgentError(ValueError):
