@@ -113,10 +113,13 @@ class ScoreKeeper:
 
     def update(self, facts: StepFacts) -> list[Infraction]:
         """Score one step; returns the infractions it produced. Sets :attr:`end_reason` when the episode ends."""
-        new: list[Infraction] = []
-        new += self._collisions(facts)
-        new += self._junction_entry(facts)
-        self._track_stop_zone(facts)
+        # Most steps have no contact, no lane change and no stop line near: skip those checks cheaply.
+        new: list[Infraction] = self._collisions(facts) if facts.contacts else []
+        prev = self._prev
+        if prev is not None and prev.lane_id != facts.lane_id:
+            new += self._junction_entry(facts)
+        if facts.approach is not None or self._zone_min_speed is not None:
+            self._track_stop_zone(facts)
         self.infractions += new
         self._progress(facts.progress_m)
         self._check_end(facts)

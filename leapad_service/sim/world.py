@@ -95,6 +95,9 @@ class SumoWorld:
         self._junction_link: tuple[Manoeuvre, str] = (Manoeuvre.STRAIGHT, "")
         self._commanded: float | None = None
         self._prev_lane = ""
+        # read once: facts() runs every step
+        self._approach_reach = settings.scoring.stop_sign_zone_m + _APPROACH_MARGIN_M
+        self._two_steps = 2.0 * settings.step_length
         self._kinds: dict[str, ActorKind] = {}
         self._route: RouteGeometry | None = None
         self._state: dict[int, object] = {}
@@ -243,7 +246,7 @@ class SumoWorld:
         if not lane_id.startswith(":"):
             length, _ = self._lane(lane_id)
             remaining = length - pos
-            if remaining <= self.settings.scoring.stop_sign_zone_m + _APPROACH_MARGIN_M + speed * self.settings.step_length * 2:
+            if remaining <= self._approach_reach + speed * self._two_steps:
                 links = libsumo.vehicle.getNextLinks(self.ego)
                 if links:
                     approach = Approach(state=links[0][5], distance=remaining)
