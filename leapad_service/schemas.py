@@ -239,6 +239,7 @@ class Infraction(BaseModel):
     lane: str = ""
     x: float = 0.0
     y: float = 0.0
+    progress_m: float = Field(0.0, description="the ego's progress along its route at the time [m]")
     detail: str = ""
 
 

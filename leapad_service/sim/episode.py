@@ -9,6 +9,7 @@ import numpy as np
 
 from leapad_service.config import Settings
 from leapad_service.decision.agent import Agent
+from leapad_service.learning.reflection import HistoryQueue, ReflectionEvent
 from leapad_service.perception.noise import PerceptionNoise
 from leapad_service.schemas import CaseResult, CaseSpec, CaseStatus, Decision, Frame
 from leapad_service.sim.executor import ActionExecutor
@@ -22,6 +23,7 @@ class EpisodeOutput:
 
     result: CaseResult
     frames: list[Frame] = field(default_factory=list)
+    events: list[ReflectionEvent] = field(default_factory=list)  #: each infraction with its 10-frame history
     steps: int = 0  #: simulation steps under the agent's control
     loop_wall_s: float = 0.0  #: wall time of those steps, agent and scoring included
 
@@ -50,6 +52,8 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
     executor.reset(world.speed)
     frames: list[Frame] = []
     latencies: list[float] = []
+    history = HistoryQueue()
+    events: list[ReflectionEvent] = []
     facts = world.facts()
     lane_change = 0
     first_step, loop0 = world.step_count, time.perf_counter()
@@ -73,6 +77,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
                     model=decision.model, prompt_id=decision.prompt_id, fallback=decision.fallback,
                 )
             )
+            history.offer(frames[-1])
             if not native:
                 lane_change = executor.apply(decision.action) or world.route_lane_offset()
         if not native:
@@ -88,7 +93,10 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
                 scorer.lost()
             break
         facts = world.facts()
-        scorer.update(facts)
+        for infraction in scorer.update(facts):
+            if history.frames:  # only agents that describe scenes leave something to reflect on
+                events.append(ReflectionEvent(case=str(spec.path), infraction=infraction,
+                                              progress_m=facts.progress_m, history=history.snapshot()))
         if scorer.end_reason is not None:
             break
     loop_wall = time.perf_counter() - loop0
@@ -103,5 +111,6 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
         decision_latency_ms_mean=round(float(lat.mean()), 4),
         decision_latency_ms_p99=round(float(np.percentile(lat, 99)), 4),
     )
-    return EpisodeOutput(result=result, frames=frames, steps=world.step_count - first_step, loop_wall_s=loop_wall)
+    return EpisodeOutput(result=result, frames=frames, events=events, steps=world.step_count - first_step,
+                         loop_wall_s=loop_wall)
 

@@ -14,6 +14,7 @@ from pydantic import BaseModel, Field
 from leapad_service.config import Settings
 from leapad_service.decision.agent import Agent
 from leapad_service.decision.registry import make_agent
+from leapad_service.learning.reflection import ReflectionEvent
 from leapad_service.schemas import CaseResult, CaseStatus, EndReason, Frame
 from leapad_service.sim.case import CaseError, case_id_of, load_case
 from leapad_service.sim.episode import run_episode
@@ -30,10 +31,11 @@ class EpisodeTask(BaseModel):
 
 
 class TaskOutput(BaseModel):
-    """What a worker sends back: the scored result and the per-decision frames."""
+    """What a worker sends back: the scored result, the per-decision frames and the reflection events."""
 
     result: CaseResult
     frames: list[Frame] = Field(default_factory=list)
+    events: list[ReflectionEvent] = Field(default_factory=list)
 
 
 _agents: dict[str, Agent] = {}
@@ -61,7 +63,7 @@ def run_task(task: EpisodeTask) -> TaskOutput:
         settings = Settings(**task.settings)
         spec = load_case(task.case, ego_id=settings.ego_id, net=task.net)
         out = run_episode(spec, _agent(task.agent, settings), settings, task.seed)
-        return TaskOutput(result=out.result, frames=out.frames)
+        return TaskOutput(result=out.result, frames=out.frames, events=out.events)
     except CaseError as exc:
         return TaskOutput(result=failed_result(task, str(exc), time.perf_counter() - t0))
     except Exception as exc:  # an agent or SUMO bug must not take the other cases down

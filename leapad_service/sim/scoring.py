@@ -138,7 +138,7 @@ class ScoreKeeper:
     def _record(self, facts: StepFacts, kind: InfractionType, **extra) -> Infraction:
         return Infraction(
             type=kind, time=round(facts.time, 3), penalty=PENALTIES[kind], lane=facts.lane_id,
-            x=round(facts.x, 2), y=round(facts.y, 2), **extra,
+            x=round(facts.x, 2), y=round(facts.y, 2), progress_m=round(facts.progress_m, 2), **extra,
         )
 
     def _collisions(self, facts: StepFacts) -> list[Infraction]:
