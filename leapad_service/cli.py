@@ -70,10 +70,14 @@ def eval_cmd(
     model: Annotated[str | None, typer.Option(help="heuristic: checkpoint folder from `leapad train`")] = None,
     memory: Annotated[str | None, typer.Option(help="heuristic: memory bank URL")] = None,
     shots: Annotated[int | None, typer.Option(min=0, help="heuristic: memories retrieved per decision")] = None,
+    reflect: Annotated[bool, typer.Option(help="queue a reflection job for every infraction (memory bank: --memory)")] = False,
+    worker: Annotated[bool, typer.Option(help="with --reflect: run the job consumer in this process")] = True,
 ) -> None:
     """Score an agent over SUMO cases; writes OUT/results.json, results.csv and results.md."""
     settings = with_overrides(get_settings(), ego_id=ego_id, backend=backend.value if backend else None,
                               model=model, memory=memory, shots=shots)
+    if reflect:
+        return _eval_with_reflection(cases, agent, out, settings, workers, seed, resume, net, worker)
     try:
         selected = expand_cases(cases)
         store, summary = evaluate(
@@ -88,6 +92,45 @@ def eval_cmd(
     typer.echo(f"results: {out / 'results.json'}  table: {out / 'results.md'}")
     if summary.failed:
         raise typer.Exit(code=1)
+
+
+def _eval_with_reflection(cases, agent, out, settings, workers, seed, resume, net, embedded) -> None:
+    from contextlib import nullcontext
+
+    from leapad_service.jobs.queue import EmbeddedWorker, enqueue
+    from leapad_service.jobs.store import JobStore
+    from leapad_service.learning.accumulate import town_of
+    from leapad_service.memory.bank import MemoryBank
+
+    bank = MemoryBank(settings.memory)
+    run_id = f"{agent}:{out.name}"
+
+    def on_output(o) -> None:
+        for ev in o.events:
+            ev.run_id, ev.town = run_id, town_of(ev.case)
+        enqueue(o.events, settings, bank)
+
+    with EmbeddedWorker(settings) if embedded else nullcontext() as consumer:
+        try:
+            store, summary = evaluate(expand_cases(cases), agent, out, settings, workers=workers or settings.workers,
+                                      seed=seed, resume=resume, net=net, on_output=on_output)
+        except (CaseSelectionError, ResumeMismatchError) as exc:
+            raise typer.BadParameter(str(exc)) from exc
+        counts = consumer.drain(JobStore(bank)) if consumer else JobStore(bank).counts()
+    typer.echo(summary_markdown(summary))
+    typer.echo(f"reflection jobs: {counts} (memory {settings.memory.url})")
+    if summary.failed:
+        raise typer.Exit(code=1)
+
+
+@app.command("worker")
+def worker_cmd(
+    memory: Annotated[str | None, typer.Option(help="memory bank URL (default: settings)")] = None,
+) -> None:
+    """Consume reflection jobs (queue from LEAPAD_REFLECTION__*); interrupted jobs are queued again first."""
+    from leapad_service.jobs.queue import run_worker
+
+    run_worker(with_overrides(get_settings(), memory=memory))
 
 
 @app.command("agents")

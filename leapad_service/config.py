@@ -143,6 +143,19 @@ class HeuristicSettings(BaseModel):
     )
 
 
+class ReflectionSettings(BaseModel):
+    """Reflection jobs: the backend that reflects and the durable queue they run on."""
+
+    backend: Literal["rules", "llm"] = Field("rules", description="rules: hindsight analysis; llm: the paper's prompt")
+    queue: Literal["sqlite", "redis"] = "sqlite"
+    queue_path: str | None = Field(None, description="SQLite queue file (default: next to a SQLite memory bank)")
+    redis_url: str = "redis://127.0.0.1:6379/0"
+    retries: int = Field(2, ge=0, description="retries of a failing job")
+    retry_delay_s: float = Field(1.0, ge=0, description="first retry delay; doubles each retry")
+    time_limit_s: float = Field(120.0, gt=0, description="a job running longer fails this attempt")
+    workers: int = Field(1, ge=1, description="consumer threads")
+
+
 class Settings(BaseSettings):
     """All settings of leapad-service; read from ``LEAPAD_*`` environment variables."""
 
@@ -160,6 +173,7 @@ class Settings(BaseSettings):
     analytic: AnalyticSettings = AnalyticSettings()
     memory: MemorySettings = MemorySettings()
     heuristic: HeuristicSettings = HeuristicSettings()
+    reflection: ReflectionSettings = ReflectionSettings()
     sumo_extra_args: list[str] = Field(default_factory=list, description="extra sumo command-line options")
     time_to_teleport_s: float = Field(300.0, description="SUMO --time-to-teleport for background jams")
 

@@ -168,11 +168,11 @@ def test_migrations_upgrade_an_empty_database(tmp_path):
     engine = create_engine(f"sqlite:///{db}")
     assert current_revision(engine) is None
     upgrade_database(engine)
-    assert current_revision(engine) == "0001"
-    assert {"memory_samples", "bank_meta", "alembic_version"} <= set(inspect(engine).get_table_names())
+    assert current_revision(engine) == "0002"
+    assert {"memory_samples", "bank_meta", "reflection_jobs", "alembic_version"} <= set(inspect(engine).get_table_names())
     out = subprocess.run([sys.executable, "-m", "leapad_service.cli", "db", "upgrade", "--memory",
                           f"sqlite:///{tmp_path / 'cli.db'}"], capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0 and "revision 0001" in out.stdout
+    assert out.returncode == 0 and "revision 0002" in out.stdout
 
 
 def test_export_import_round_trip_and_bad_files(bank, tmp_path, encoder):

@@ -5,11 +5,14 @@ frame where the decision went wrong and writes corrected samples.
 
 from __future__ import annotations
 
+import re
 from collections import deque
 
 from pydantic import BaseModel, Field
 
 from leapad_service.config import RulesSettings
+from leapad_service.decision.analytic.llm import LLMError
+from leapad_service.decision.analytic.prompts import SYSTEM_PROMPT, ReplyFormatError, parse_reply
 from leapad_service.schemas import (
     Frame,
     Infraction,
@@ -139,3 +142,62 @@ def correction_samples(event: ReflectionEvent, corrections: list[Correction], jo
         )
         for c in corrections
     ]
+
+
+REFLECTION_PROMPT = """
+
+# Reflection
+An accident or a traffic violation has just happened. You receive the event and the last frames before it
+(one per second): each with the scene description, the reasoning and the decision taken then. Find the key
+frame: the latest one from which a different decision would still have avoided the event. Give the correct
+reasoning and decision for that frame. Answer in exactly this format and nothing else:
+## Key frame
+<the time of the key frame in seconds, as given>
+## Reasoning
+<corrected step-by-step reasoning for that frame>
+## Decision
+<one of: AC, DC, IDLE, STOP>
+"""
+
+_KEY_FRAME = re.compile(r"^\s*##\s*Key frame\s*\n\s*t?=?\s*(?P<time>-?\d+(?:\.\d+)?)\s*s?\s*\n(?P<rest>.*)$", re.DOTALL)
+
+
+def reflection_message(event: ReflectionEvent) -> str:
+    """The user turn of the reflection prompt: the current event message plus the history."""
+    i = event.infraction
+    lines = [f"Event: {_WHAT[i.type].format(other=i.other_id or 'it')} at t={i.time:.1f} s "
+             f"({i.type.value}, other actor {i.other_id or '-'} {i.other_type or ''}).", "", "History:"]
+    for f in event.history:
+        lines += [f"### t={f.time:.1f} s (speed {f.speed:.1f} m/s)", f.scene_text, f"Reasoning: {f.reasoning}",
+                  f"Decision: {f.action.value}", ""]
+    return "\n".join(lines)
+
+
+def parse_reflection(text: str, event: ReflectionEvent) -> Correction:
+    """The key frame and corrected (R, S) from a reflection reply; ReplyFormatError if it is malformed."""
+    match = _KEY_FRAME.match(text or "")
+    if match is None:
+        raise ReplyFormatError("expected '## Key frame' with a time, then '## Reasoning' and '## Decision'")
+    reasoning, action = parse_reply(match.group("rest"))
+    t = float(match.group("time"))
+    frame = min(event.history, key=lambda f: abs(f.time - t))
+    if abs(frame.time - t) > 1.0:
+        raise ReplyFormatError(f"no history frame at t={t:.1f} s")
+    return Correction(frame=frame, decision=action, reasoning=reasoning, key_frame=True)
+
+
+def llm_reflect(event: ReflectionEvent, llm) -> list[Correction]:
+    """Reflection by the Analytic Process's LLM with the paper's reflection prompt (one repair request)."""
+    messages = [{"role": "system", "content": SYSTEM_PROMPT + REFLECTION_PROMPT},
+                {"role": "user", "content": reflection_message(event)}]
+    reply = llm.complete(messages)
+    try:
+        return [parse_reflection(reply, event)]
+    except ReplyFormatError as first:
+        messages += [{"role": "assistant", "content": reply},
+                     {"role": "user", "content": f"Your answer could not be used: {first}. Answer again in the format."}]
+        reply = llm.complete(messages)
+        try:
+            return [parse_reflection(reply, event)]
+        except ReplyFormatError as second:
+            raise LLMError(f"unparsable reflection after one repair request: {second}") from second

@@ -57,3 +57,21 @@ class BankMeta(Base):
 
     key: Mapped[str] = mapped_column(String(64), primary_key=True)
     value: Mapped[str] = mapped_column(Text)
+
+
+class ReflectionJobRow(Base):
+    """A reflection job: the event and history it works on, its state and result (the API and dashboard read it)."""
+
+    __tablename__ = "reflection_jobs"
+
+    id: Mapped[str] = mapped_column(String(40), primary_key=True)
+    event_key: Mapped[str] = mapped_column(String(512), unique=True)
+    run_id: Mapped[str] = mapped_column(String(64), default="", index=True)
+    case: Mapped[str] = mapped_column(String(512), default="")
+    status: Mapped[str] = mapped_column(String(16), default="queued", index=True)
+    attempts: Mapped[int] = mapped_column(Integer, default=0)
+    error: Mapped[str | None] = mapped_column(Text, nullable=True)
+    result: Mapped[dict | None] = mapped_column(JSON, nullable=True)
+    event: Mapped[dict] = mapped_column(JSON)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=_now)
+    updated_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=_now, onupdate=_now)

@@ -1,0 +1,155 @@
+"""Reflection jobs on huey: SQLite storage by default (durable on one machine), Redis by configuration.
+
+The queue carries only job ids; the jobs table (``jobs.store``) is the record of truth. A job is idempotent:
+its corrected samples carry dedup keys, and a job already done is skipped, so a job delivered twice (or run
+again after its worker was killed, see :func:`recover`) adds its samples once.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+import traceback
+from collections.abc import Iterable
+from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
+from pathlib import Path
+
+from huey import RedisHuey, SqliteHuey
+
+from leapad_service.config import Settings
+from leapad_service.jobs.store import JobStatus, JobStore
+from leapad_service.learning.reflection import ReflectionEvent, correction_samples, hindsight, llm_reflect
+from leapad_service.memory.bank import MemoryBank, default_index_path
+
+_queues: dict[str, tuple[object, object]] = {}
+logging.getLogger("huey").setLevel(logging.WARNING)  # one INFO line per job and per retry drowns the output
+
+
+def queue_location(settings: Settings) -> str:
+    """Where the queue lives: a SQLite file (next to a SQLite bank by default) or a Redis URL."""
+    r = settings.reflection
+    if r.queue == "redis":
+        return r.redis_url
+    if r.queue_path:
+        return r.queue_path
+    index = default_index_path(settings.memory.url)
+    return str(index.with_suffix(".queue")) if index else "leapad-reflection.queue"
+
+
+def get_queue(settings: Settings):
+    """(huey, reflect task) for these settings, created once per process."""
+    where = queue_location(settings)
+    if where not in _queues:
+        r = settings.reflection
+        if r.queue == "redis":
+            huey = RedisHuey("leapad-reflection", url=where)
+        else:
+            Path(where).parent.mkdir(parents=True, exist_ok=True)
+            huey = SqliteHuey("leapad-reflection", filename=where)
+        task = huey.task(retries=r.retries, retry_delay=r.retry_delay_s, retry_backoff=2.0, context=True,
+                         name="reflect")(_reflect_task)
+        _queues[where] = (huey, task)
+    return _queues[where]
+
+
+def _reflect_task(job_id: str, settings_json: str, task=None) -> dict:
+    settings = Settings(**json.loads(settings_json))
+    final = task is None or not task.retries
+    return run_job(job_id, settings, final_attempt=final)
+
+
+def reflect(event: ReflectionEvent, settings: Settings):
+    """The corrections for an event from the configured backend."""
+    if settings.reflection.backend == "llm":
+        from leapad_service.decision.analytic.llm import LLMBackend
+
+        return llm_reflect(event, LLMBackend(settings.analytic.llm))
+    return hindsight(event, settings.analytic.rules, 1.0 / settings.decision_hz)
+
+
+def run_job(job_id: str, settings: Settings, final_attempt: bool = True) -> dict:
+    """One attempt of a job, within the configured time limit; records success or failure in the jobs table."""
+    bank = MemoryBank(settings.memory)
+    store = JobStore(bank)
+    event = store.start(job_id)
+    if event is None:
+        return {"skipped": "unknown or already done"}
+    pool = ThreadPoolExecutor(max_workers=1)
+    try:
+        corrections = pool.submit(reflect, event, settings).result(timeout=settings.reflection.time_limit_s)
+        ids = bank.add(correction_samples(event, corrections, job_id))
+        bank.flush()
+        result = {"samples": ids, "key_frame": corrections[0].frame.time if corrections else None,
+                  "corrections": len(corrections)}
+        store.finish(job_id, result)
+        return result
+    except FutureTimeout:
+        store.fail(job_id, f"time limit of {settings.reflection.time_limit_s} s exceeded", final_attempt)
+        raise
+    except Exception as exc:
+        store.fail(job_id, "".join(traceback.format_exception_only(type(exc), exc)).strip(), final_attempt)
+        raise
+    finally:
+        pool.shutdown(wait=False)
+        bank.close()
+
+
+def enqueue(events: Iterable[ReflectionEvent], settings: Settings, bank: MemoryBank) -> list[str]:
+    """Record a job per event (idempotent) and put the new ones on the queue; returns the job ids."""
+    _, task = get_queue(settings)
+    store = JobStore(bank)
+    payload = settings.model_dump_json()
+    ids = []
+    for event in events:
+        job_id, new = store.submit(event)
+        if new:
+            task(job_id, payload)
+        ids.append(job_id)
+    return ids
+
+
+def recover(settings: Settings, bank: MemoryBank) -> int:
+    """Queue again every job that is queued or was interrupted while running (e.g. its worker was killed)."""
+    _, task = get_queue(settings)
+    payload = settings.model_dump_json()
+    ids = JobStore(bank).unfinished()
+    for job_id in ids:
+        task(job_id, payload)
+    return len(ids)
+
+
+class EmbeddedWorker:
+    """The consumer run in this process's threads (the embedded default): jobs run while driving goes on."""
+
+    def __init__(self, settings: Settings) -> None:
+        huey, _ = get_queue(settings)
+        self.consumer = huey.create_consumer(workers=settings.reflection.workers, worker_type="thread",
+                                             periodic=False, check_worker_health=False)
+
+    def __enter__(self) -> EmbeddedWorker:
+        self.consumer.start()
+        return self
+
+    def drain(self, store: JobStore, timeout_s: float = 600.0) -> dict[str, int]:
+        """Wait until no job is queued or running (or the timeout passes); returns the counts per status."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            counts = store.counts()
+            if not counts[JobStatus.QUEUED] and not counts[JobStatus.RUNNING]:
+                return counts
+            time.sleep(0.2)
+        return store.counts()
+
+    def __exit__(self, *exc) -> None:
+        self.consumer.stop(graceful=True)
+
+
+def run_worker(settings: Settings) -> None:
+    """``leapad worker``: recover interrupted jobs, then consume until interrupted."""
+    bank = MemoryBank(settings.memory)
+    recover(settings, bank)
+    bank.close()
+    huey, _ = get_queue(settings)
+    huey.create_consumer(workers=settings.reflection.workers, worker_type="thread", periodic=False).run()
