@@ -26,9 +26,6 @@ class Backend(StrEnum):
 app = typer.Typer(help="leapad-service: closed-loop SUMO co-simulation for knowledge-driven driving agents.",
                   no_args_is_help=True, add_completion=False)
 
-#: the bundled benchmark's test town and its short routes (the paper's Town05 Short counterpart)
-SCENARIOS = Path(__file__).resolve().parent.parent / "sumo_scenarios"
-TEST_TOWN_SHORT = SCENARIOS / "towns" / "grid_signals" / "short"
 
 
 def with_overrides(settings: Settings, *, ego_id: str | None = None, backend: str | None = None,
@@ -142,21 +139,14 @@ def agents_cmd() -> None:
 
 @app.command("demo")
 def demo_cmd(
-    out: Annotated[Path, typer.Option(help="where the runs are written")] = Path("runs/demo"),
+    out: Annotated[Path, typer.Option(help="where everything is written")] = Path("runs/demo"),
     workers: Annotated[int, typer.Option(min=1, help="parallel SUMO worker processes")] = 2,
-    agents: Annotated[list[str], typer.Option("--agent", help="agents to compare")] = ["sumo", "always-ac", "analytic"],
 ) -> None:
-    """The main job: closed-loop runs of the agents on the test town's short routes, and a DS/RC/IS table."""
-    settings = get_settings()
-    cases = expand_cases([str(TEST_TOWN_SHORT)])
-    rows = ["| agent | DS | RC | IS | failed | results |", "|---|---:|---:|---:|---:|---|"]
-    for name in agents:
-        _check_agent(name)
-        _, s = evaluate(cases, name, out / name, settings, workers=workers)
-        rows.append(
-            f"| {name} | {s.ds_mean:.1f} ± {s.ds_std:.1f} | {s.rc_mean:.1f} ± {s.rc_std:.1f} | "
-            f"{s.is_mean:.1f} ± {s.is_std:.1f} | {s.failed} | {out / name / 'results.md'} |"
-        )
+    """The main job: accumulate experience with the Analytic Process, distil the Heuristic Process, score all
+    agents on the test town, reflect on the heuristic's accidents, fine-tune and score it again."""
+    from leapad_service.demo import run_demo
+
+    rows = run_demo(out, get_settings(), workers, echo=typer.echo)
     typer.echo("\n".join(rows))
 
 

@@ -167,3 +167,90 @@ def _plot_speed(timing: dict, path: Path) -> None:
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+@experiment_app.command("reflection")
+def reflection_cmd(
+    memory: Memory = None, out: Out = None, workers: Workers = 2, cases: Cases = None,
+    rounds: Annotated[int, typer.Option(min=1, help="reflect-and-re-run rounds")] = 3,
+    bank_size: Annotated[int, typer.Option(min=10, help="samples of the starting bank (evenly from --memory)")] = 900,
+    threshold: Annotated[float, typer.Option(help="routes scoring below this DS take part")] = 50.0,
+    shots: Annotated[int, typer.Option(min=0)] = 3,
+    epochs: Annotated[int, typer.Option(min=1, help="fine-tuning epochs on the grown bank each round")] = 12,
+) -> None:
+    """Fig. 6: routes where the heuristic (900-sample bank, 3 shots) scores below 50 are driven, every accident
+    is reflected on (corrected samples go into the bank), the heuristic is fine-tuned on the grown bank, and
+    the routes are driven again, for N rounds."""
+    from leapad_service.cli import with_overrides
+    from leapad_service.cli_memory import open_bank
+    from leapad_service.evaluation.evaluate import evaluate
+    from leapad_service.jobs.queue import EmbeddedWorker, enqueue
+    from leapad_service.jobs.store import JobStore
+    from leapad_service.learning.accumulate import town_of
+    from leapad_service.learning.experiments import copy_sample_subset, plot_rounds
+    from leapad_service.learning.train import TrainConfig, train
+
+    out = out or Path("runs/experiments/reflection")
+    out.mkdir(parents=True, exist_ok=True)
+    url = f"sqlite:///{(out / 'bank.db').resolve()}"
+    bank = open_bank(url)
+    if bank.count() == 0:
+        copy_sample_subset(open_bank(_base_memory(memory)), bank, bank_size)
+    settings = with_overrides(get_settings(), memory=url, shots=shots)
+    settings = settings.model_copy(update={"reflection": settings.reflection.model_copy(
+        update={"queue_path": str(out / "queue.db")})})
+
+    def model_for(round_no: int) -> Path:
+        path = out / f"model_round{round_no}"
+        if not (path / "model.pt").exists():
+            train(bank, path, TrainConfig(epochs=epochs, seed=round_no))
+        return path
+
+    def drive(selected: list[str], round_no: int, reflect: bool, tag: str = "") -> dict[str, float]:
+        s = with_overrides(settings, model=str(model_for(round_no)))
+        run_id = f"reflection-round{round_no}"
+
+        def on_output(o) -> None:
+            for ev in o.events:
+                ev.run_id, ev.town = run_id, town_of(ev.case)
+            if reflect:
+                enqueue(o.events, s, bank)
+
+        with EmbeddedWorker(s) as consumer:
+            store, _ = evaluate(selected, "heuristic", out / f"round{round_no}{tag}", s, workers=workers,
+                                resume=True, on_output=on_output)
+            consumer.drain(JobStore(bank))
+        return {r.case: r.ds for r in store.ordered()}
+
+    all_cases = _cases(cases)
+    first = drive(all_cases, 0, reflect=False)
+    selected = [c for c in all_cases if first.get(c, 100.0) < threshold]
+    note = f"routes with DS < {threshold:g} before reflection"
+    if not selected:
+        selected = [c for c in all_cases if first.get(c, 100.0) < 100.0]
+        note = f"no route scored below {threshold:g}; taking every route with an infraction instead"
+    per_route = {c: [first[c]] for c in selected}
+    if selected:
+        # the selected routes again, same model and seed: their accidents are the first to reflect on
+        drive(selected, 0, reflect=True, tag="-reflect")
+    for r in range(1, rounds + 1 if selected else 1):
+        scores = drive(selected, r, reflect=True)
+        for c in selected:
+            per_route[c].append(scores[c])
+    means = [round(sum(v[i] for v in per_route.values()) / len(per_route), 2) for i in range(rounds + 1)] \
+        if per_route else []
+    lines = ["# Experiment: reflection", "", f"{len(selected)} {note}; bank of {bank_size} samples, {shots} shots; "
+             f"reflection samples now in the bank: {bank.stats()['by_source'].get('reflection', 0)}", "",
+             "| route | " + " | ".join(f"round {i}" for i in range(rounds + 1)) + " |",
+             "|---|" + "---:|" * (rounds + 1)]
+    lines += [f"| {Path(c).stem} | " + " | ".join(f"{v:.1f}" for v in vals) + " |" for c, vals in per_route.items()]
+    lines.append("| **mean** | " + " | ".join(f"**{m:.1f}**" for m in means) + " |")
+    (out / "table.md").write_text("\n".join(lines) + "\n")
+    (out / "summary.json").write_text(json.dumps({"routes": per_route, "means": means, "note": note}, indent=2))
+    if per_route:
+        plot_rounds(per_route, means, out / "plot.png")
+    typer.echo("\n".join(lines))
+
+
+def _base_memory(memory: str | None) -> str:
+    return memory or get_settings().memory.url

@@ -141,3 +141,39 @@ class ObservationRecorder:
     def decide(self, observation):
         self.observations.append(observation)
         return self.inner.decide(observation)
+
+
+def copy_sample_subset(source, target, size: int) -> int:
+    """Put ``size`` evenly spaced samples of ``source`` (a MemoryBank) into ``target``; returns how many."""
+    from leapad_service.learning.memory_set import evenly_spaced
+    from leapad_service.schemas import MemorySampleIn
+
+    samples = list(source.iter_samples())
+    chosen = [samples[i] for i in evenly_spaced(len(samples), size)]
+    fields = set(MemorySampleIn.model_fields)
+    target.add([MemorySampleIn(**s.model_dump(include=fields)) for s in chosen])
+    target.flush()
+    return len(chosen)
+
+
+def plot_rounds(per_route: dict[str, list[float]], means: list[float], path: Path) -> None:
+    """DS per route (thin lines) and their mean (thick) over the reflection rounds."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 3.6), dpi=120)
+    rounds = list(range(len(means)))
+    for route, values in per_route.items():
+        ax.plot(rounds, values, color="#999999", linewidth=0.8, marker=".")
+    ax.plot(rounds, means, color="#C44E52", linewidth=2.5, marker="o", label="mean")
+    ax.set_xticks(rounds)
+    ax.set_xlabel("reflection round (0 = before reflecting)")
+    ax.set_ylabel("Driving Score")
+    ax.set_ylim(0, 105)
+    ax.legend()
+    ax.set_title("reflection: DS of the low-scoring routes")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
