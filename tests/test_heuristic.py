@@ -93,3 +93,19 @@ def test_untrained_and_broken_checkpoints(small_bank, tmp_path):
     with pytest.raises(CheckpointError, match="not a heuristic checkpoint"):
         load_checkpoint(tmp_path / "nothing")
     assert list(evenly_spaced(10, 4)) == [0, 3, 6, 9] and list(evenly_spaced(3, 5)) == [0, 1, 2]
+
+
+def test_shots_experiment_writes_table_and_plot(small_bank, constructed_cases, tmp_path):
+    bank, root = small_bank
+    train(bank, root / "exp_model", TrainConfig(epochs=2, seed=0, val_fraction=0.0))
+    out = tmp_path / "shots"
+    proc = subprocess.run([sys.executable, "-m", "leapad_service.cli", "experiment", "shots", "--model",
+                           str(root / "exp_model"), "--memory", bank.cfg.url, "--seeds", "1", "--workers", "1",
+                           "--cases", str(constructed_cases["clean"]), "--out", str(out)],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    table = (out / "table.md").read_text()
+    assert all(f"| {k} shots |" in table for k in range(4)) and "Paper (DS)" in table
+    assert (out / "plot.png").read_bytes()[:4] == b"\x89PNG"
+    rows = json.loads((out / "summary.json").read_text())["rows"]
+    assert [len(r["seeds"]) for r in rows] == [1, 1, 1, 1]
