@@ -92,15 +92,3 @@ def test_stop_speed_is_consistent(distance):
     cfg = r.cfg
     assert v * cfg.reaction_s + v * v / (2 * cfg.comfort_decel) == pytest.approx(distance, rel=1e-6)
 
-
-def test_left_turn_inside_the_junction_waits_for_oncoming_traffic():
-    from leapad_service.schemas import Manoeuvre
-
-    route = RouteContext(in_junction=True, manoeuvre=Manoeuvre.LEFT, link_state="g", junction_distance=None)
-    oncoming = obj("onc", 14.0, lateral=2.0, angle=270.0, speed=5.0, lane="g_0")
-    assert decide(describe(oncoming, route=route, speed=0.0)).action is MetaAction.STOP
-    assert decide(describe(route=route, speed=0.0)).action is MetaAction.AC  # gap open: go
-    # with the right of way, a car that gets to the conflict point first is let through
-    prio = RouteContext(junction_distance=6.0, link_state="M")
-    crossing = obj("x", 12.0, lateral=6.0, angle=180.0, speed=3.0, lane="h_0")  # in the junction at 1.4 s
-    assert decide(describe(crossing, route=prio, speed=2.0)).action is MetaAction.STOP

@@ -219,14 +219,11 @@ class RuleReasoner:
             return []
         who = f"{obj.category.value} {obj.id}"
         timing = f"reaches the conflict point in {t_obj:.1f} s, I would be there in {t_ego:.1f}-{clear_ego:.1f} s"
-        if must_yield and route.in_junction:
-            # Waiting inside the junction (a left turn on a permissive green): hold until the gap opens.
-            return [Bound(0.0, True, f"{who} has the right of way and {timing}: wait for the gap", obj.id)]
-        if not must_yield:
-            # With the right of way, brake only for an imminent crash; let it pass if it gets there first.
+        if route.in_junction or not must_yield:
+            # With the right of way, or already committed inside the junction, brake only for an imminent crash.
             if t_obj > 1.5:
                 return []
-            speed = 0.0 if t_obj <= t_ego else self.stop_speed(d_ego - cfg.standstill_gap_m)
+            speed = self.stop_speed(d_ego - cfg.standstill_gap_m)
             return [Bound(speed, True, f"{who} {timing} and is not stopping: brake, at most {speed:.1f} m/s", obj.id)]
         line = jd - cfg.stop_line_margin_m
         # Already at the line: hold rather than creep into the conflict.
