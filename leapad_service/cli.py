@@ -130,6 +130,39 @@ def worker_cmd(
     run_worker(with_overrides(get_settings(), memory=memory))
 
 
+class Service(StrEnum):
+    """Services `leapad serve` runs."""
+
+    scene = "scene"
+    heuristic = "heuristic"
+    analytic = "analytic"
+    worker = "worker"
+
+
+@app.command("serve")
+def serve_cmd(
+    service: Annotated[Service, typer.Argument(help="which service")],
+    host: Annotated[str | None, typer.Option(help="bind address (default: settings)")] = None,
+    port: Annotated[int | None, typer.Option(help="port (default: settings)")] = None,
+    model: Annotated[str | None, typer.Option(help="heuristic: checkpoint folder")] = None,
+    memory: Annotated[str | None, typer.Option(help="heuristic/worker: memory bank URL")] = None,
+) -> None:
+    """Run one HTTP microservice (FastAPI + uvicorn), or the reflection worker."""
+    import uvicorn
+
+    from leapad_service.services.apps import analytic_app, heuristic_app, scene_app
+
+    settings = with_overrides(get_settings(), model=model, memory=memory)
+    if service is Service.worker:
+        from leapad_service.jobs.queue import run_worker
+
+        return run_worker(settings)
+    s = settings.services
+    factory, default_port = {Service.scene: (scene_app, s.scene_port), Service.heuristic: (heuristic_app, s.heuristic_port),
+                             Service.analytic: (analytic_app, s.analytic_port)}[service]
+    uvicorn.run(factory(settings), host=host or s.host, port=port or default_port, log_level="warning")
+
+
 @app.command("agents")
 def agents_cmd() -> None:
     """List the agents `leapad eval --agent` accepts."""

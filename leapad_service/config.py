@@ -156,6 +156,19 @@ class ReflectionSettings(BaseModel):
     workers: int = Field(1, ge=1, description="consumer threads")
 
 
+class ServicesSettings(BaseModel):
+    """Service mode: the loop calls the scene and decision services over HTTP instead of in-process."""
+
+    scene_url: str | None = Field(None, description="scene service; None describes scenes in the loop's process")
+    decider_url: str = Field("http://127.0.0.1:8102", description="the service that decides (heuristic or analytic)")
+    analytic_url: str | None = Field("http://127.0.0.1:8103", description="fallback decider when the first fails")
+    timeout_s: float = Field(1.0, gt=0, description="per call; a slower service counts as failed")
+    host: str = "127.0.0.1"
+    scene_port: int = 8101
+    heuristic_port: int = 8102
+    analytic_port: int = 8103
+
+
 class Settings(BaseSettings):
     """All settings of leapad-service; read from ``LEAPAD_*`` environment variables."""
 
@@ -174,6 +187,7 @@ class Settings(BaseSettings):
     memory: MemorySettings = MemorySettings()
     heuristic: HeuristicSettings = HeuristicSettings()
     reflection: ReflectionSettings = ReflectionSettings()
+    services: ServicesSettings = ServicesSettings()
     sumo_extra_args: list[str] = Field(default_factory=list, description="extra sumo command-line options")
     time_to_teleport_s: float = Field(300.0, description="SUMO --time-to-teleport for background jams")
 

@@ -76,7 +76,10 @@ class HeuristicAgent:
 
     def decide(self, observation: Observation) -> Decision:
         """Describe the scene, retrieve k memories, run the model, and explain the choice."""
-        scene = self.scenes.describe(observation)
+        return self.decide_scene(self.scenes.describe(observation))
+
+    def decide_scene(self, scene: SceneDescription) -> Decision:
+        """Decide on an already described scene (what the heuristic service receives)."""
         hits = self.memory.neighbours(self._embed(scene.caption), self.shots)
         rows = [r for r, _ in hits]
         logits, attention = self.net.forward(

@@ -18,6 +18,7 @@ _FACTORIES: dict[str, AgentFactory] = {
     AnalyticAgent.name: AnalyticAgent,
     "heuristic": lambda settings: _heuristic(settings),
     "heuristic-lm": lambda settings: _heuristic_lm(settings),
+    "service": lambda settings: _service(settings),
 }
 
 
@@ -26,6 +27,12 @@ def _heuristic(settings: Settings) -> Agent:
     from leapad_service.decision.heuristic import HeuristicAgent
 
     return HeuristicAgent(settings)
+
+
+def _service(settings: Settings) -> Agent:
+    from leapad_service.services.client import ServiceAgent
+
+    return ServiceAgent(settings)
 
 
 def _heuristic_lm(settings: Settings) -> Agent:

@@ -8,7 +8,7 @@ from leapad_service.config import Settings
 from leapad_service.decision.analytic.llm import LLMBackend, LLMError
 from leapad_service.decision.analytic.rules import RuleReasoner
 from leapad_service.perception.scene import SceneBuilder
-from leapad_service.schemas import CaseSpec, Decision, Observation
+from leapad_service.schemas import CaseSpec, Decision, Observation, SceneDescription
 
 
 class AnalyticAgent:
@@ -30,7 +30,10 @@ class AnalyticAgent:
 
     def decide(self, observation: Observation) -> Decision:
         """Describe the scene and decide; an LLM failure falls back to the rules if so configured."""
-        scene = self.scenes.describe(observation)
+        return self.decide_scene(self.scenes.describe(observation))
+
+    def decide_scene(self, scene: SceneDescription) -> Decision:
+        """Decide on an already described scene (what the analytic service receives)."""
         if self.llm is None:
             decision = self.rules.decide(scene)
         else:

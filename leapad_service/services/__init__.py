@@ -1,0 +1,1 @@
+"""HTTP microservices (FastAPI): scene understanding and the two decision processes, and the loop's client."""
