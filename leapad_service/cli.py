@@ -133,6 +133,7 @@ def worker_cmd(
 class Service(StrEnum):
     """Services `leapad serve` runs."""
 
+    api = "api"
     scene = "scene"
     heuristic = "heuristic"
     analytic = "analytic"
@@ -150,6 +151,7 @@ def serve_cmd(
     """Run one HTTP microservice (FastAPI + uvicorn), or the reflection worker."""
     import uvicorn
 
+    from leapad_service.services.api import api_app
     from leapad_service.services.apps import analytic_app, heuristic_app, scene_app
 
     settings = with_overrides(get_settings(), model=model, memory=memory)
@@ -158,7 +160,8 @@ def serve_cmd(
 
         return run_worker(settings)
     s = settings.services
-    factory, default_port = {Service.scene: (scene_app, s.scene_port), Service.heuristic: (heuristic_app, s.heuristic_port),
+    factory, default_port = {Service.api: (api_app, settings.api.port), Service.scene: (scene_app, s.scene_port),
+                             Service.heuristic: (heuristic_app, s.heuristic_port),
                              Service.analytic: (analytic_app, s.analytic_port)}[service]
     uvicorn.run(factory(settings), host=host or s.host, port=port or default_port, log_level="warning")
 

@@ -169,6 +169,15 @@ class ServicesSettings(BaseModel):
     analytic_port: int = 8103
 
 
+class APISettings(BaseModel):
+    """The public REST API."""
+
+    api_key: SecretStr = Field(SecretStr(""), description="X-API-Key for mutating endpoints; empty disables them")
+    runs_dir: str = Field("runs/api", description="where runs started through the API write their results")
+    max_body_bytes: int = Field(20_000_000, gt=0, description="larger requests get 413")
+    port: int = 8100
+
+
 class Settings(BaseSettings):
     """All settings of leapad-service; read from ``LEAPAD_*`` environment variables."""
 
@@ -188,6 +197,7 @@ class Settings(BaseSettings):
     heuristic: HeuristicSettings = HeuristicSettings()
     reflection: ReflectionSettings = ReflectionSettings()
     services: ServicesSettings = ServicesSettings()
+    api: APISettings = APISettings()
     sumo_extra_args: list[str] = Field(default_factory=list, description="extra sumo command-line options")
     time_to_teleport_s: float = Field(300.0, description="SUMO --time-to-teleport for background jams")
 

@@ -70,3 +70,8 @@ def test_an_accident_yields_one_event_with_its_history_and_idempotent_correction
     assert len(stored) == len(corrections)
     assert stored[0].corrects_time == corrections[0].frame.time and stored[0].job_id == "job-1"
     assert stored[0].event["type"] == "collision_vehicle" and stored[0].event["key_frame"] is True
+
+
+def an_event_for_api():
+    """A hand-made event with a 10-frame history (shared with the API tests)."""
+    return event(hist([(8.0, 100.0 - 8.0 * (9 - i)) for i in range(10)]))
