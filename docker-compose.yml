@@ -1,18 +1,66 @@
-# Single-machine deployment. `docker compose run --rm leapad eval ...` runs any command; `docker compose up
-# demo` runs the main job. Results land in the `runs` volume.
+# leapad-service deployed as microservices. `docker compose up` starts the API, the scene, analytic and
+# heuristic services and the reflection worker on one memory-bank volume; `--profile redis` adds Redis for the
+# job queue (set LEAPAD_REFLECTION__QUEUE=redis). The heuristic service needs a checkpoint in the volume
+# (`docker compose run --rm leapad train --memory sqlite:////data/bank.db --out /data/heuristic`).
+x-leapad: &leapad
+  build: .
+  image: leapad-service:latest
+  environment: &env
+    LEAPAD_MEMORY__URL: sqlite:////data/bank.db
+    LEAPAD_REFLECTION__QUEUE_PATH: /data/queue.db
+    LEAPAD_REFLECTION__REDIS_URL: redis://redis:6379/0
+    LEAPAD_HEURISTIC__MODEL: /data/heuristic
+    LEAPAD_API__RUNS_DIR: /data/runs
+    LEAPAD_API__API_KEY: ${LEAPAD_API_KEY:-}
+    LEAPAD_SERVICES__HOST: 0.0.0.0
+    LEAPAD_SERVICES__SCENE_URL: http://scene:8101
+    LEAPAD_SERVICES__DECIDER_URL: http://heuristic:8102
+    LEAPAD_SERVICES__ANALYTIC_URL: http://analytic:8103
+  volumes:
+    - data:/data
+
 services:
-  demo:
-    build: .
-    image: leapad-service:latest
-    command: ["demo", "--out", "/runs/demo", "--workers", "2"]
-    environment:
-      LEAPAD_SEED: "42"
-    volumes:
-      - runs:/runs
+  api:
+    <<: *leapad
+    command: ["serve", "api", "--host", "0.0.0.0"]
+    ports: ["8100:8100"]
+    healthcheck:
+      test: ["CMD", "python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8100/ready')"]
+      interval: 10s
+      retries: 5
+  scene:
+    <<: *leapad
+    command: ["serve", "scene", "--host", "0.0.0.0"]
+    healthcheck:
+      test: ["CMD", "python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8101/health')"]
+      interval: 10s
+      retries: 5
+  analytic:
+    <<: *leapad
+    command: ["serve", "analytic", "--host", "0.0.0.0"]
+    healthcheck:
+      test: ["CMD", "python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8103/health')"]
+      interval: 10s
+      retries: 5
+  heuristic:
+    <<: *leapad
+    command: ["serve", "heuristic", "--host", "0.0.0.0"]
+    healthcheck:
+      test: ["CMD", "python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8102/health')"]
+      interval: 10s
+      retries: 5
+  worker:
+    <<: *leapad
+    command: ["worker"]
+  redis:
+    image: redis:7-alpine
+    profiles: ["redis"]
+    healthcheck:
+      test: ["CMD", "redis-cli", "ping"]
+      interval: 10s
   leapad:
-    image: leapad-service:latest
+    <<: *leapad
     profiles: ["cli"]
-    volumes:
-      - runs:/runs
+
 volumes:
-  runs: {}
+  data: {}

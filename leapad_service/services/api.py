@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 from fastapi import Depends, FastAPI, Header, HTTPException, Query, Request
+from fastapi import Path as FastAPIPath
 from fastapi.responses import JSONResponse, PlainTextResponse, Response
 from pydantic import BaseModel, Field
 
@@ -27,7 +28,9 @@ from leapad_service.memory.portable import ImportFormatError, from_chat_record, 
 from leapad_service.schemas import MemorySample, MemorySampleIn, MetaAction, SampleSource, SearchHit
 
 MAX_LIMIT = 500
-Offset = Annotated[int, Query(ge=0)]
+Offset = Annotated[int, Query(ge=0, le=2**62)]
+#: a database key: SQLite and PostgreSQL keys are signed 64-bit
+SampleId = Annotated[int, FastAPIPath(ge=1, le=2**63 - 1)]
 Limit = Annotated[int, Query(ge=1, le=MAX_LIMIT)]
 
 
@@ -65,7 +68,7 @@ class RunInfo(BaseModel):
 class IdsRequest(BaseModel):
     """Samples to withdraw or restore."""
 
-    ids: list[int] = Field(min_length=1, max_length=10_000)
+    ids: list[Annotated[int, Field(ge=1, le=2**63 - 1)]] = Field(min_length=1, max_length=10_000)
 
 
 class SearchRequest(BaseModel):
@@ -243,7 +246,7 @@ def api_app(settings: Settings) -> FastAPI:
         return bank.stats()
 
     @app.get("/v1/memory/{sample_id}", response_model=MemorySample)
-    def get_sample(sample_id: int) -> MemorySample:
+    def get_sample(sample_id: SampleId) -> MemorySample:
         try:
             return bank.get(sample_id)
         except SampleNotFoundError as exc:
@@ -256,7 +259,7 @@ def api_app(settings: Settings) -> FastAPI:
         return bank.get(sample_id)
 
     @app.patch("/v1/memory/{sample_id}", response_model=MemorySample, dependencies=[Auth])
-    def edit_sample(sample_id: int, req: EditRequest) -> MemorySample:
+    def edit_sample(sample_id: SampleId, req: EditRequest) -> MemorySample:
         try:
             out = bank.edit(sample_id, reasoning=req.reasoning,
                             decision=req.decision.value if req.decision else None, caption=req.caption)
@@ -266,7 +269,7 @@ def api_app(settings: Settings) -> FastAPI:
         return out
 
     @app.delete("/v1/memory/{sample_id}", status_code=204, dependencies=[Auth])
-    def delete_sample(sample_id: int) -> Response:
+    def delete_sample(sample_id: SampleId) -> Response:
         if not bank.delete([sample_id]):
             raise HTTPException(404, f"no memory sample {sample_id}")
         bank.flush()
