@@ -101,3 +101,25 @@ def test_dead_slow_or_garbage_deciders_fall_back_and_are_counted(constructed_cas
     assert any("ValidationError" in f.fallback for f in out.frames)
     assert any("Timeout" in f.fallback for f in out.frames)
     assert out.result.infractions == [] and out.result.status.value == "scored"
+
+
+def test_a_decider_killed_mid_episode_hands_over_to_the_analytic_service(constructed_cases, services):
+    scene_url, analytic_url = services
+    app = analytic_app(Settings())
+    served = {"n": 0}
+    doomed = Server(app)
+
+    @app.middleware("http")
+    async def die_after_20_decisions(request, call_next):
+        served["n"] += 1
+        if served["n"] >= 20:
+            doomed.server.should_exit = True  # the service goes down mid-episode
+        return await call_next(request)
+
+    doomed.__enter__()
+    out = drive(constructed_cases["signalized"], with_services(scene_url=scene_url, decider_url=doomed.url,
+                                                               analytic_url=analytic_url), "service")
+    doomed.thread.join(timeout=10)
+    assert 0 < out.result.fallbacks < out.result.decisions
+    assert out.frames[0].fallback is None and out.frames[-1].fallback.startswith("decider service")
+    assert out.result.status.value == "scored" and out.result.infractions == []
