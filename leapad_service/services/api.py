@@ -329,6 +329,9 @@ def api_app(settings: Settings) -> FastAPI:
             raise HTTPException(404, f"no job {job_id}")
         return _job(row, full=True)
 
+    from leapad_service.dashboard.routes import mount_dashboard
+
+    mount_dashboard(app, settings, bank, jobs)
     return app
 
 

@@ -1,0 +1,124 @@
+"""The admin dashboard in a real browser: Playwright driving Debian's Chromium against the API on loopback."""
+
+import shutil
+from pathlib import Path
+
+import pytest
+from test_services import Server
+
+from leapad_service.config import Settings
+from leapad_service.evaluation.evaluate import evaluate
+from leapad_service.memory.bank import MemoryBank, SampleFilter
+from leapad_service.schemas import MemorySampleIn
+from leapad_service.services.api import api_app
+
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+pytestmark = [pytest.mark.sumo,
+              pytest.mark.skipif(not Path(CHROMIUM).exists(), reason="Debian's chromium is not installed (.ci/run installs it)")]
+ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+KEY = "dash-key"
+CAPTIONS = ["car, ego lane, 5-10m", "red traffic light, ego lane, 20-40m", "pedestrian, crossing, 5-10m",
+            "no critical objects", "stop sign, ego lane, 0-5m", "bus, left lane, 10-20m"]
+
+
+@pytest.fixture(scope="module")
+def site(constructed_cases, tmp_path_factory):
+    root = tmp_path_factory.mktemp("dashboard")
+    settings = Settings(memory={"url": f"sqlite:///{root / 'bank.db'}"}, reflection={"queue_path": str(root / "q.db")},
+                        api={"api_key": KEY, "runs_dir": str(root / "runs")})
+    bank = MemoryBank(settings.memory)
+    bank.add([MemorySampleIn(scene_text=f"Critical objects:\n- {c}", caption=c, reasoning=f"reason {i}",
+                             decision=["AC", "STOP", "STOP", "AC", "STOP", "IDLE"][i % 6], town=f"town{i % 2}")
+              for i, c in enumerate(CAPTIONS * 10)])
+    evaluate([str(constructed_cases["red_light"])], "analytic", root / "runs" / "run1", settings, progress=False)
+    with Server(api_app(settings)) as server:
+        from playwright.sync_api import sync_playwright
+
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+            yield server.url, browser, bank, root, constructed_cases
+            browser.close()
+
+
+def logged_in(browser, url):
+    page = browser.new_page()
+    page.goto(f"{url}/admin/login")
+    page.fill("input[name=api_key]", KEY)
+    page.click("button[type=submit]")
+    page.wait_for_url("**/admin/memory")
+    return page
+
+
+def test_an_unauthenticated_visitor_is_refused(site):
+    url, browser, *_ = site
+    page = browser.new_page()
+    page.goto(f"{url}/admin/memory")
+    assert page.url.endswith("/admin/login") and page.locator("#samples").count() == 0
+    assert page.request.post(f"{url}/admin/memory/1/withdraw").status == 401
+    page.fill("input[name=api_key]", "wrong")
+    page.click("button[type=submit]")
+    assert "wrong API key" in page.content()
+
+
+def test_filter_and_similarity_search(site):
+    url, browser, bank, root, _ = site
+    page = logged_in(browser, url)
+    assert page.locator("#samples tr[data-id]").count() == 50  # first page
+    page.select_option("select[name=decision]", "STOP")
+    page.click("#apply")
+    decisions = page.locator("#samples tr[data-id] .tag").all_inner_texts()
+    assert decisions and set(decisions) == {"STOP"}
+    page.fill("input[name=similar]", "pedestrian, crossing, 5-10m")
+    page.select_option("select[name=decision]", "")
+    page.click("#apply")
+    first = page.locator("#samples tr[data-id]").first
+    assert "pedestrian, crossing, 5-10m" in first.inner_text()
+    page.screenshot(path=str(root / "memory.png"))
+
+
+def test_withdraw_then_restore_changes_retrieval(site):
+    url, browser, bank, *_ = site
+    target = bank.search("stop sign, ego lane, 0-5m", k=1)[0].sample.id
+    page = logged_in(browser, url)
+    page.on("dialog", lambda d: d.accept())
+    page.goto(f"{url}/admin/memory/{target}")
+    page.click("#toggle")
+    page.wait_for_selector("#state:has-text('withdrawn')")
+    bank.refresh(force=True)
+    assert target not in [h.sample.id for h in bank.search("stop sign, ego lane, 0-5m", k=20)]
+    page.click("#toggle")
+    page.wait_for_selector("#state:has-text('active')")
+    bank.refresh(force=True)
+    assert target in [h.sample.id for h in bank.search("stop sign, ego lane, 0-5m", k=20)]
+
+
+def test_edit_reindexes(site):
+    url, browser, bank, root, _ = site
+    target = bank.search("bus, left lane, 10-20m", k=1)[0].sample.id
+    page = logged_in(browser, url)
+    page.goto(f"{url}/admin/memory/{target}")
+    page.fill("#edit-caption", "truck, right lane, 40-60m")
+    page.click("#save")
+    page.wait_for_selector("#caption:has-text('truck, right lane')")
+    bank.refresh(force=True)
+    assert bank.search("truck, right lane, 40-60m", k=1)[0].sample.id == target
+    page.screenshot(path=str(root / "sample.png"), full_page=True)
+
+
+def test_a_run_page_shows_its_timeline_and_replay(site):
+    url, browser, bank, root, cases = site
+    page = logged_in(browser, url)
+    page.goto(f"{url}/admin/runs")
+    page.click("text=run1")
+    assert page.locator("#cases tr").count() == 2
+    page.locator("#cases a").first.click()
+    rows = page.locator("#timeline tr").count()
+    assert rows > 20
+    page.wait_for_function("document.getElementById('replay').naturalWidth > 0")
+    page.screenshot(path=str(root / "run.png"))
+    page.goto(f"{url}/admin/jobs")
+    assert page.locator("#jobs").count() == 1
+    page.goto(f"{url}/admin/charts")
+    assert page.locator("svg").count() == 3
+    assert bank.count(SampleFilter()) == 60
