@@ -6,7 +6,7 @@ from datetime import datetime
 from enum import StrEnum
 from pathlib import Path
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 
 class MetaAction(StrEnum):
@@ -304,11 +304,17 @@ class MemorySampleIn(BaseModel):
     prompt_id: str | None = None
     model: str | None = None
     route_ds: float | None = None
-    corrects_id: int | None = None
+    corrects_id: int | None = Field(None, ge=1, le=2**63 - 1)
     corrects_time: float | None = None
     job_id: str | None = None
     event: dict | None = None
     dedup_key: str | None = Field(None, description="idempotency key: a second add with it is a no-op")
+
+    @field_validator("dedup_key", mode="before")
+    @classmethod
+    def _empty_key_is_no_key(cls, value):
+        # an empty key would make every key-less sample collide on the unique index
+        return value or None
 
 
 class MemorySample(MemorySampleIn):

@@ -17,7 +17,7 @@ schema = schemathesis.openapi.from_asgi("/openapi.json", APP)
 
 
 @schema.exclude(path="/v1/runs", method="POST").parametrize()
-@settings(max_examples=25, deadline=None, suppress_health_check=list(HealthCheck))
+@settings(max_examples=25, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
 def test_no_input_causes_a_server_error(case):
     # runs would start real simulations: their validation is covered in test_api.py
     response = case.call(headers={"X-API-Key": "fuzz-key"})

@@ -13,7 +13,10 @@ from functools import lru_cache
 from pathlib import Path
 from urllib.parse import urlencode
 
+from typing import Annotated
+
 from fastapi import FastAPI, Form, HTTPException, Request
+from fastapi import Path as FastAPIPath
 from fastapi.responses import HTMLResponse, PlainTextResponse, RedirectResponse, Response
 
 from leapad_service.config import Settings
@@ -24,6 +27,8 @@ from leapad_service.memory.portable import to_chat_record
 from leapad_service.schemas import MetaAction, SampleSource, SearchHit
 
 COOKIE = "leapad_admin"
+#: database keys are signed 64-bit
+SampleId = Annotated[int, FastAPIPath(ge=1, le=2**63 - 1)]
 PAGE = 50
 _MEMORY_REF = re.compile(r"Memory #(\d+)")
 
@@ -137,7 +142,7 @@ def mount_dashboard(app: FastAPI, settings: Settings, bank: MemoryBank, jobs: Jo
         return page(request, "memory.html", rows=hits, total=total, f=q, similar=similar, next=nxt, prev=prev,
                     query=query, sources=[s.value for s in SampleSource], decisions=[a.value for a in MetaAction][:4])
 
-    def retrieved_by(sample_id: int, limit: int = 20) -> list[dict]:
+    def retrieved_by(sample_id: SampleId, limit: int = 20) -> list[dict]:
         out = []
         for frames in sorted(runs_root.rglob("frames/*.jsonl"), key=lambda p: p.stat().st_mtime, reverse=True)[:200]:
             for line in frames.read_text().splitlines():
@@ -151,7 +156,7 @@ def mount_dashboard(app: FastAPI, settings: Settings, bank: MemoryBank, jobs: Jo
         return out
 
     @app.get("/admin/memory/{sample_id}", response_class=HTMLResponse)
-    def sample_page(request: Request, sample_id: int) -> HTMLResponse:
+    def sample_page(request: Request, sample_id: SampleId) -> HTMLResponse:
         try:
             s = bank.get(sample_id)
         except SampleNotFoundError as exc:
@@ -164,21 +169,21 @@ def mount_dashboard(app: FastAPI, settings: Settings, bank: MemoryBank, jobs: Jo
             raise HTTPException(401, "log in at /admin/login")
 
     @app.post("/admin/memory/{sample_id}/withdraw")
-    def withdraw_one(request: Request, sample_id: int) -> Response:
+    def withdraw_one(request: Request, sample_id: SampleId) -> Response:
         require(request)
         bank.withdraw([sample_id])
         bank.flush()
         return RedirectResponse(f"/admin/memory/{sample_id}", status_code=303)
 
     @app.post("/admin/memory/{sample_id}/restore")
-    def restore_one(request: Request, sample_id: int) -> Response:
+    def restore_one(request: Request, sample_id: SampleId) -> Response:
         require(request)
         bank.restore([sample_id])
         bank.flush()
         return RedirectResponse(f"/admin/memory/{sample_id}", status_code=303)
 
     @app.post("/admin/memory/{sample_id}/edit")
-    def edit_one(request: Request, sample_id: int, decision: str = Form(...), caption: str = Form(...),
+    def edit_one(request: Request, sample_id: SampleId, decision: str = Form(...), caption: str = Form(...),
                  reasoning: str = Form(...)) -> Response:
         require(request)
         if decision not in {a.value for a in MetaAction} or not caption.strip() or not reasoning.strip():
