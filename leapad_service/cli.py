@@ -16,6 +16,13 @@ from leapad_service.evaluation.cases import CaseSelectionError, expand_cases
 from leapad_service.evaluation.evaluate import evaluate
 from leapad_service.evaluation.results import ResumeMismatchError, summary_markdown
 
+class Executor(StrEnum):
+    """Where episodes run."""
+
+    local = "local"
+    ray = "ray"
+
+
 class Backend(StrEnum):
     """Analytic Process backends."""
 
@@ -67,6 +74,8 @@ def eval_cmd(
     model: Annotated[str | None, typer.Option(help="heuristic: checkpoint folder from `leapad train`")] = None,
     memory: Annotated[str | None, typer.Option(help="heuristic: memory bank URL")] = None,
     shots: Annotated[int | None, typer.Option(min=0, help="heuristic: memories retrieved per decision")] = None,
+    executor: Annotated[Executor, typer.Option(help="local worker processes, or tasks on a Ray cluster")] = "local",
+    address: Annotated[str | None, typer.Option(help="ray: the cluster address (default: a local Ray)")] = None,
     reflect: Annotated[bool, typer.Option(help="queue a reflection job for every infraction (memory bank: --memory)")] = False,
     worker: Annotated[bool, typer.Option(help="with --reflect: run the job consumer in this process")] = True,
 ) -> None:
@@ -78,7 +87,8 @@ def eval_cmd(
     try:
         selected = expand_cases(cases)
         store, summary = evaluate(
-            selected, agent, out, settings, workers=workers or settings.workers, seed=seed, resume=resume, net=net
+            selected, agent, out, settings, workers=workers or settings.workers, seed=seed, resume=resume, net=net,
+            executor=Executor(executor).value, address=address,
         )
     except (CaseSelectionError, ResumeMismatchError) as exc:
         raise typer.BadParameter(str(exc)) from exc

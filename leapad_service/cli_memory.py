@@ -160,8 +160,12 @@ def accumulate_cmd(
     run_id: Annotated[str | None, typer.Option(help="id stored with every sample (default: new)")] = None,
     resume: Annotated[bool, typer.Option(help="skip cases already driven in OUT")] = False,
     seed: Annotated[int | None, typer.Option(help="SUMO seed")] = None,
+    executor: Annotated[str, typer.Option(help="local worker processes, or ray")] = "local",
+    address: Annotated[str | None, typer.Option(help="ray: the cluster address (default: a local Ray)")] = None,
 ) -> None:
     """The Analytic Process drives the cases and stores its (scene, reasoning, decision) samples."""
+    if executor not in ("local", "ray"):
+        raise typer.BadParameter("executor must be local or ray")
     from leapad_service.learning.accumulate import accumulate
 
     settings = _settings(memory)
@@ -172,7 +176,7 @@ def accumulate_cmd(
     bank = open_bank(memory)
     run = run_id or uuid.uuid4().hex[:12]
     summary, added = accumulate(selected, bank, settings, out, run_id=run, workers=workers or settings.workers,
-                                resume=resume, seed=seed)
+                                resume=resume, seed=seed, executor=executor, address=address)
     bank.close()
     typer.echo(summary_markdown(summary))
     typer.echo(f"run {run}: added {added} samples; bank now {json.dumps(bank.stats()['by_town'])}")

@@ -25,10 +25,14 @@ def evaluate(
     net: str | None = None,
     progress: bool = True,
     on_output: Callable[[TaskOutput], None] | None = None,
+    executor: str = "local",
+    address: str | None = None,
 ) -> tuple[ResultsStore, RunSummary]:
     """Evaluate ``agent`` on ``cases`` and write ``out_dir``; returns the store and the run summary.
 
     ``on_output`` sees every finished episode (result and frames) before it is recorded, in this process.
+    ``executor`` is ``local`` (spawned worker processes) or ``ray`` (tasks on the Ray cluster at ``address``,
+    or on a local Ray instance).
     """
     seed = settings.seed if seed is None else seed
     store = ResultsStore(
@@ -49,7 +53,11 @@ def evaluate(
         bar.update()
 
     try:
-        if todo:
+        if todo and executor == "ray":
+            from leapad_service.sim.ray_runner import run_tasks_ray
+
+            run_tasks_ray(todo, on_done, address, workers)
+        elif todo:
             run_tasks(todo, workers, on_done)
     finally:
         bar.close()

@@ -55,7 +55,8 @@ def frames_to_samples(frames: list[Frame], *, case: str, town: str, run_id: str,
 
 def accumulate(
     cases: list[str], bank: MemoryBank, settings: Settings, out_dir: Path, *, run_id: str, workers: int,
-    resume: bool = False, seed: int | None = None, progress: bool = True,
+    resume: bool = False, seed: int | None = None, progress: bool = True, executor: str = "local",
+    address: str | None = None,
 ) -> tuple[RunSummary, int]:
     """Drive ``cases`` with the Analytic Process and store its decisions; returns the run summary and how
     many samples were added."""
@@ -73,5 +74,5 @@ def accumulate(
         added += bank.count() - before
 
     _, summary = evaluate(cases, "analytic", out_dir, settings, workers=workers, seed=seed, resume=resume,
-                          progress=progress, on_output=store)
+                          progress=progress, on_output=store, executor=executor, address=address)
     return summary, added
