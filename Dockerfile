@@ -9,6 +9,6 @@ COPY migrations ./migrations
 # torch is pinned in pyproject.toml; pass --build-arg PIP_EXTRA_INDEX_URL=<a CPU wheel index> to skip its
 # multi-GB CUDA build
 ARG PIP_EXTRA_INDEX_URL=""
-RUN pip install --no-cache-dir .
+RUN pip install --no-cache-dir ".[scale]"
 ENTRYPOINT ["leapad"]
 CMD ["--help"]

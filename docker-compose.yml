@@ -61,6 +61,36 @@ services:
   leapad:
     <<: *leapad
     profiles: ["cli"]
+  # --- scale-out (`--profile cluster`): a Ray head and workers (`docker compose --profile cluster up
+  # --scale ray-worker=N`, or start workers on other machines with `ray start --address=HEAD:6379`), the bank
+  # on PostgreSQL and the queue on Redis. Then: leapad eval CASES --executor ray --address ray-head:6379
+  postgres:
+    image: postgres:16-alpine
+    profiles: ["cluster"]
+    environment:
+      POSTGRES_PASSWORD: leapad
+      POSTGRES_DB: leapad
+    volumes:
+      - pgdata:/var/lib/postgresql/data
+    healthcheck:
+      test: ["CMD", "pg_isready", "-U", "postgres"]
+      interval: 10s
+  ray-head:
+    <<: *leapad
+    profiles: ["cluster"]
+    entrypoint: ["ray"]
+    command: ["start", "--head", "--port=6379", "--dashboard-host=0.0.0.0", "--block"]
+    environment:
+      <<: *env
+      LEAPAD_MEMORY__URL: postgresql+psycopg://postgres:leapad@postgres:5432/leapad
+      LEAPAD_REFLECTION__QUEUE: redis
+  ray-worker:
+    <<: *leapad
+    profiles: ["cluster"]
+    entrypoint: ["ray"]
+    command: ["start", "--address=ray-head:6379", "--block"]
+    depends_on: [ray-head]
 
 volumes:
   data: {}
+  pgdata: {}
