@@ -168,20 +168,6 @@ def mount_dashboard(app: FastAPI, settings: Settings, bank: MemoryBank, jobs: Jo
         if not authorised(request):
             raise HTTPException(401, "log in at /admin/login")
 
-    @app.post("/admin/memory/{sample_id}/withdraw")
-    def withdraw_one(request: Request, sample_id: SampleId) -> Response:
-        require(request)
-        bank.withdraw([sample_id])
-        bank.flush()
-        return RedirectResponse(f"/admin/memory/{sample_id}", status_code=303)
-
-    @app.post("/admin/memory/{sample_id}/restore")
-    def restore_one(request: Request, sample_id: SampleId) -> Response:
-        require(request)
-        bank.restore([sample_id])
-        bank.flush()
-        return RedirectResponse(f"/admin/memory/{sample_id}", status_code=303)
-
     @app.post("/admin/memory/{sample_id}/edit")
     def edit_one(request: Request, sample_id: SampleId, decision: str = Form(...), caption: str = Form(...),
                  reasoning: str = Form(...)) -> Response:
@@ -192,6 +178,15 @@ def mount_dashboard(app: FastAPI, settings: Settings, bank: MemoryBank, jobs: Jo
             bank.edit(sample_id, decision=decision, caption=caption.strip(), reasoning=reasoning.strip())
         except SampleNotFoundError as exc:
             raise HTTPException(404, str(exc)) from exc
+        bank.flush()
+        return RedirectResponse(f"/admin/memory/{sample_id}", status_code=303)
+
+    @app.post("/admin/memory/{sample_id}/{action}")
+    def withdraw_or_restore(request: Request, sample_id: SampleId, action: str) -> Response:
+        require(request)
+        if action not in ("withdraw", "restore"):
+            raise HTTPException(404, f"no action {action}")
+        (bank.withdraw if action == "withdraw" else bank.restore)([sample_id])
         bank.flush()
         return RedirectResponse(f"/admin/memory/{sample_id}", status_code=303)
 
