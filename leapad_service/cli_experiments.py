@@ -203,7 +203,10 @@ def reflection_cmd(
     def model_for(round_no: int) -> Path:
         path = out / f"model_round{round_no}"
         if not (path / "model.pt").exists():
-            train(bank, path, TrainConfig(epochs=epochs, seed=round_no))
+            # round 0 distils from the bank; each later round fine-tunes the previous model on the grown bank
+            prev = str(model_for(round_no - 1)) if round_no else None
+            train(bank, path, TrainConfig(epochs=epochs if prev is None else max(epochs // 3, 1), seed=round_no,
+                                          init_from=prev))
         return path
 
     def drive(selected: list[str], round_no: int, reflect: bool, tag: str = "") -> dict[str, float]:

@@ -88,7 +88,8 @@ def run_demo(out: Path, settings: Settings, workers: int, echo=print) -> list[st
     echo("5/5 fine-tuning on the grown bank and scoring the heuristic again")
     model_after = out / "heuristic-reflected"
     if not (model_after / "model.pt").exists():
-        train(bank, model_after, TrainConfig())
+        # fine-tune the distilled model on the grown bank rather than start over
+        train(bank, model_after, TrainConfig(init_from=str(model), epochs=4))
     data["heuristic"]["model"] = str(model_after)
     _, after = evaluate(test_cases, "heuristic", out / "heuristic-after", Settings(**data), workers=workers,
                         resume=True)

@@ -109,3 +109,19 @@ def test_shots_experiment_writes_table_and_plot(small_bank, constructed_cases, t
     assert (out / "plot.png").read_bytes()[:4] == b"\x89PNG"
     rows = json.loads((out / "summary.json").read_text())["rows"]
     assert [len(r["seeds"]) for r in rows] == [1, 1, 1, 1]
+
+
+def test_fine_tuning_continues_from_a_checkpoint_and_weights_corrections(small_bank, tmp_path):
+    from leapad_service.schemas import MemorySampleIn, SampleSource
+
+    bank, root = small_bank
+    train(bank, tmp_path / "base", TrainConfig(epochs=2, seed=0, val_fraction=0.0))
+    first = next(iter(bank.iter_samples()))
+    bank.add([MemorySampleIn(**first.model_dump(include=set(MemorySampleIn.model_fields) - {"dedup_key", "source"}),
+                             source=SampleSource.REFLECTION, dedup_key="corr-1")])
+    m = train(bank, tmp_path / "tuned", TrainConfig(epochs=1, seed=0, val_fraction=0.0,
+                                                    init_from=str(tmp_path / "base")))
+    base_vocab = json.loads((tmp_path / "base" / "checkpoint.json").read_text())["vocabulary"]
+    tuned = json.loads((tmp_path / "tuned" / "checkpoint.json").read_text())
+    assert tuned["vocabulary"] == base_vocab and tuned["config"]["init_from"] == str(tmp_path / "base")
+    assert m["reflection_samples"] == 1 and m["train_samples"] == m["samples"] + 4  # seen 5 times

@@ -45,6 +45,7 @@ class MemorySet:
     mask: np.ndarray
     ego: np.ndarray
     tokens: np.ndarray
+    reflected: np.ndarray | None = None  #: True where a sample came from reflection
     exact_limit: int = 20_000
 
     def __post_init__(self) -> None:
@@ -74,6 +75,7 @@ class MemorySet:
             decisions=np.asarray([ACTION_INDEX.get(s.decision, 2) for s in samples], dtype=np.int64),
             cases=np.asarray([s.case for s in samples]), captions=[s.caption for s in samples],
             objects=objects, mask=mask, ego=ego, tokens=tokens, exact_limit=exact_limit,
+            reflected=np.asarray([s.source.value == "reflection" for s in samples], dtype=bool),
         )
 
     @classmethod
@@ -94,6 +96,7 @@ class MemorySet:
             ids=self.ids[rows], vectors=self.vectors[rows], decisions=self.decisions[rows], cases=self.cases[rows],
             captions=[self.captions[i] for i in rows], objects=self.objects[rows], mask=self.mask[rows],
             ego=self.ego[rows], tokens=self.tokens[rows], exact_limit=self.exact_limit,
+            reflected=None if self.reflected is None else self.reflected[rows],
         )
 
     def neighbours(self, vector: np.ndarray, k: int, exclude_case: str | None = None) -> list[tuple[int, float]]:

@@ -42,6 +42,8 @@ class TrainConfig(BaseModel):
     max_samples: int | None = Field(None, description="train on this many samples, evenly spaced (None: all)")
     town: str | None = Field(None, description="train only on this town's samples")
     threads: int = 2
+    init_from: str | None = Field(None, description="continue from this checkpoint (its vocabulary is kept)")
+    reflection_weight: int = Field(5, ge=1, description="corrected (reflection) samples are seen this many times")
 
 
 def _tensors(arrays: dict[str, np.ndarray]) -> dict[str, torch.Tensor]:
@@ -72,7 +74,8 @@ def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress=None) -> dict:
     torch.set_num_threads(cfg.threads)
     rng = np.random.default_rng(cfg.seed)
     filt = SampleFilter(town=cfg.town)
-    data, vocab = MemorySet.from_bank(bank, filt=filt, size=cfg.max_samples)
+    base = load_checkpoint(Path(cfg.init_from)) if cfg.init_from else None
+    data, vocab = MemorySet.from_bank(bank, vocab=base[1] if base else None, filt=filt, size=cfg.max_samples)
     if len(data) < 10:
         raise ValueError(f"the bank holds {len(data)} usable samples; train needs at least 10")
     val = _split(data.cases, cfg.val_fraction)
@@ -82,7 +85,15 @@ def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress=None) -> dict:
     # Memories come from the training rows only, and never from the example's own case.
     memory = data.subset(train_rows)
     neigh = [memory.neighbours(data.vectors[i], cfg.shots, exclude_case=data.cases[i]) for i in range(len(data))]
-    model = HeuristicNet(len(vocab), cfg.hidden)
+    if base:
+        model = base[0]
+        model.train()
+    else:
+        model = HeuristicNet(len(vocab), cfg.hidden)
+    # Corrections are few among many ordinary samples: show them more often so they can change behaviour.
+    if data.reflected is not None and cfg.reflection_weight > 1:
+        extra = train_rows[data.reflected[train_rows]]
+        train_rows = np.concatenate([train_rows, np.repeat(extra, cfg.reflection_weight - 1)])
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     counts = np.bincount(data.decisions[train_rows], minlength=len(ACTIONS)).astype(np.float32)
     weights = torch.from_numpy(counts.sum() / np.maximum(counts, 1.0) / len(ACTIONS)).clamp(max=5.0)
@@ -113,6 +124,7 @@ def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress=None) -> dict:
         "val_accuracy": {f"{k}_shots": round(_accuracy(model, data, val_rows, neigh, k), 4)
                          for k in range(cfg.shots + 1)},
         "samples": len(data), "train_samples": int(len(train_rows)), "val_samples": int(len(val_rows)),
+        "reflection_samples": int(data.reflected.sum()) if data.reflected is not None else 0,
         "decisions": {a.value: int(c) for a, c in zip(ACTIONS, np.bincount(data.decisions, minlength=4))},
         "seconds": round(time.perf_counter() - t0, 2),
         "parameters": sum(p.numel() for p in model.parameters()),
