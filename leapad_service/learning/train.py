@@ -41,7 +41,7 @@ class TrainConfig(BaseModel):
     val_fraction: float = Field(0.1, ge=0, lt=1, description="share of cases held out for validation")
     max_samples: int | None = Field(None, description="train on this many samples, evenly spaced (None: all)")
     town: str | None = Field(None, description="train only on this town's samples")
-    threads: int = 2
+    threads: int = Field(1, ge=1, description="torch threads; 1 keeps runs bit-reproducible (threaded CPU reductions are not)")
     init_from: str | None = Field(None, description="continue from this checkpoint (its vocabulary is kept)")
     reflection_weight: int = Field(5, ge=1, description="corrected (reflection) samples are seen this many times")
 
