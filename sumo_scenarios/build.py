@@ -369,6 +369,12 @@ def controlled(net, e1, e2):
     return False
 
 
+def drivable_edges(net):
+    """Edges a passenger car can start or end on, in a stable order (the sampling draws from it)."""
+    return sorted((e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 30),
+                  key=lambda e: e.getID())
+
+
 def candidate_routes(net, rng, lo, hi, need_control, n, max_tries=20000):
     """Seeded sampling of (start, destination) edge pairs joined by sumolib's shortest path.
 
@@ -376,8 +382,7 @@ def candidate_routes(net, rng, lo, hi, need_control, n, max_tries=20000):
     driving (breadth-first over successors), so short pairs are not rare; the route is
     the shortest path between them (hence always connected for vClass passenger).
     """
-    edges = sorted((e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 30),
-                   key=lambda e: e.getID())
+    edges = drivable_edges(net)
     seen, out = set(), []
     for _ in range(max_tries):
         if len(out) >= n:
@@ -411,8 +416,7 @@ def candidate_routes(net, rng, lo, hi, need_control, n, max_tries=20000):
 
 def long_routes(net, rng, lo, hi, n, max_tries=20000):
     """Long routes: seeded random edge pairs whose shortest path is lo..hi metres."""
-    edges = sorted((e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 30),
-                   key=lambda e: e.getID())
+    edges = drivable_edges(net)
     seen, out = set(), []
     for _ in range(max_tries):
         if len(out) >= n:
