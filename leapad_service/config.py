@@ -68,6 +68,10 @@ class PerceptionSettings(BaseModel):
         description="beyond the paper's rules: moving cross or oncoming traffic this close while the ego is this "
                     "close to a junction is critical too (a left turn needs it); 0 = the paper's rules only [m]",
     )
+    track_coast_s: float = Field(
+        1.0, ge=0, description="a road user the detector misses is kept this long at its last speed and heading "
+                               "(a tracker's coasting); 0 = every frame stands alone [s]"
+    )
     noise: NoiseSettings = NoiseSettings()
 
 

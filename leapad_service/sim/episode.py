@@ -16,6 +16,7 @@ from leapad_service.sim.history import HistoryQueue, ReflectionEvent
 from leapad_service.sim.launch import follow_ego
 from leapad_service.sim.noise import PerceptionNoise
 from leapad_service.sim.scoring import ScoreKeeper, route_timeout_s
+from leapad_service.sim.tracking import DetectionTracker
 from leapad_service.sim.world import SumoWorld
 
 log = logging.getLogger(__name__)
@@ -56,6 +57,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
     log.info("episode start: agent %s, seed %d, ego '%s' inserted at t=%.1f s, route %.0f m", agent.name, seed,
              spec.ego_id, setup.time, route_length)
     noise = PerceptionNoise(settings.perception.noise, seed)
+    tracker = DetectionTracker(settings.perception.track_coast_s, settings.perception.range_m)
     executor = ActionExecutor(settings, setup.limits)
     executor.reset(world.speed)
     frames: list[Frame] = []
@@ -72,6 +74,8 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
             observation = world.observe(facts, executor.target_speed, perceives)
             if observation.perception is not None and noise.enabled:
                 observation.perception = noise.apply(observation.perception, observation.ego)
+            if observation.perception is not None:
+                observation.perception = tracker.update(observation.perception, observation.ego, facts.time)
             t0 = time.perf_counter()
             decision: Decision = agent.decide(observation)
             latency_ms = (time.perf_counter() - t0) * 1000.0
