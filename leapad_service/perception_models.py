@@ -47,6 +47,10 @@ class PerceivedObject(BaseModel):
     route_distance: float | None = Field(
         None, description="along the ego's path from its front to the object's front, if on that path [m]"
     )
+    against_lane: bool = Field(
+        False, description="a vehicle on the ego's path lanes heading against its lane's direction at its "
+                           "position (a two-way lane): it comes towards the ego along the path"
+    )
     signals: int = Field(0, ge=0, description="SUMO signal bits, read for vehicles beside the ego: 1 right, 2 left blinker")
     next_edge: str = Field("", description="pedestrians on a walking area: the edge they walk onto next")
 

@@ -35,10 +35,13 @@ def obj(oid, distance, lateral=0.0, lane="", category=ObjectCategory.CAR, angle=
     hx, hy = math.sin(math.radians(angle)), math.cos(math.radians(angle))
     # the sensors measure objects on the ego's path lanes along that path (here straight east)
     on_path = cx + shift if lane in PATH_LANES else None
+    # as the sensors do: on the path's lanes (heading east) a vehicle heading west drives against its lane
+    against = (on_path is not None and category is not ObjectCategory.PEDESTRIAN
+               and abs((angle - 90.0 + 180.0) % 360.0 - 180.0) > 135.0)
     return PerceivedObject(id=oid, category=category, x=cx + hx * shift, y=cy + hy * shift, angle=angle,
                            speed=speed, lane_id=lane, lane_kind=kind, length=length,
                            width=0.5 if category is ObjectCategory.PEDESTRIAN else 1.8,
-                           route_distance=on_path)
+                           route_distance=on_path, against_lane=against)
 
 
 def describe(*objects, lights=(), stops=(), route=None, speed=5.0, crossings=(), foes=(), waiting=0.0):

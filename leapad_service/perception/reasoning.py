@@ -12,7 +12,6 @@ from leapad_service.schemas import (
     PathRelation,
     RightOfWay,
 )
-from leapad_service.sim.geometry import ONCOMING_HEADING
 
 COMFORT_DECEL = 3.0  # [m/s^2] used to say whether a stop is still comfortable
 
@@ -82,12 +81,13 @@ def _conflict(obj: CriticalObject) -> str:
     return "First come, first served: enter only if you are clearly there first."
 
 
-def object_reasoning(obj: CriticalObject) -> str:
-    """Why a road user matters, from its path relation, conflict point and time to collision."""
+def object_reasoning(obj: CriticalObject, oncoming: bool = False) -> str:
+    """Why a road user matters, from its path relation, conflict point and time to collision; ``oncoming``: a
+    leader that comes towards the ego along its path."""
     if obj.category is ObjectCategory.PEDESTRIAN:
         return _pedestrian(obj)
     if obj.path is PathRelation.LEADER:
-        if obj.motion is not Motion.STOPPED and obj.box is not None and abs(obj.box.heading) > ONCOMING_HEADING:
+        if obj.motion is not Motion.STOPPED and oncoming:
             ttc = f", time to collision {obj.ttc:.1f} s" if obj.ttc is not None else ""
             return f"Coming towards you on your path{ttc}: stop before it and keep clear."
         if obj.motion is Motion.STOPPED:

@@ -140,6 +140,7 @@ class SceneBuilder:
         if not self._is_critical(obj, lane, path, conflict, distance, fwd):
             return None
         gap = closing = ttc = None
+        oncoming = False
         if path is PathRelation.LEADER:
             # On the ego's own path: measure along it (it may bend through a junction); a vehicle found there by
             # geometry alone (head-on, off the path's lanes) by its centre's distance less both half lengths.
@@ -147,8 +148,9 @@ class SceneBuilder:
             gap = max(obj.route_distance - (obj.length if shift else obj.width / 2.0), 0.0) \
                 if obj.route_distance is not None else apart
             # A road user on the ego's path heading against it comes towards the ego: the gap shrinks by both
-            # speeds (a leader in a bend keeps |heading| < 135 deg and drives away along the path).
-            oncoming = abs(rel) > ONCOMING_HEADING
+            # speeds. On the path's lanes the sensors compare its heading with its lane's; found by geometry
+            # alone, with the ego's (a leader in a bend keeps |heading| < 135 deg).
+            oncoming = obj.against_lane if obj.route_distance is not None else abs(rel) > ONCOMING_HEADING
             if oncoming:
                 # Its front, not its rear, faces the ego, and on a two-way (bidirectional) lane its lane position
                 # runs the other way: the route distance overstates the gap; the boxes' distance does not.
@@ -168,7 +170,7 @@ class SceneBuilder:
             closing_speed=0.0 if closing is None else round(closing, 2),
             ttc=None if ttc is None else round(ttc, 2), path=path, conflict=conflict,
         )
-        crit.reasoning = object_reasoning(crit)
+        crit.reasoning = object_reasoning(crit, oncoming)
         return crit
 
     def _is_critical(

@@ -6,6 +6,8 @@ crossings are ``:J_cN_0`` and walking areas ``:J_wN_0`` of junction ``J``.
 
 from __future__ import annotations
 
+import math
+
 from leapad_service.schemas import LaneKind
 from leapad_service.sim import sumo_ids
 from leapad_service.sim.geometry import heading_of, polyline_intersection
@@ -61,6 +63,20 @@ class LaneCache:
         """Heading from the lane's first to its last point [deg]."""
         shape = self.shape(lane_id)
         return heading_of(shape[0], shape[-1])
+
+    def angle_at(self, lane_id: str, pos: float) -> float:
+        """Heading of the lane's centre line at lane position ``pos`` [deg]."""
+        shape = self.shape(lane_id)
+        if len(shape) < 2:
+            return 0.0
+        seglens = [math.dist(a, b) for a, b in zip(shape, shape[1:], strict=False)]
+        # SUMO's lane positions run along the lane's length, which may differ from its drawn geometry
+        along = pos * sum(seglens) / max(self.length(lane_id), 1e-6)
+        for (a, b), seg in zip(zip(shape, shape[1:], strict=False), seglens, strict=False):
+            if along <= seg:
+                return heading_of(a, b)
+            along -= seg
+        return heading_of(shape[-2], shape[-1])
 
     def kind(self, lane_id: str) -> LaneKind:
         """Road, sidewalk, crossing or walking area."""

@@ -23,6 +23,7 @@ from leapad_service.schemas import (
     RouteContext,
 )
 from leapad_service.sim.conflicts import topology_foes
+from leapad_service.sim.geometry import ONCOMING_HEADING, relative_angle
 from leapad_service.sim.lanes import LaneCache
 from leapad_service.sim.sumo_api import libsumo
 from leapad_service.sim.sumo_ids import STOP_STATES, edge_of, is_internal
@@ -274,11 +275,18 @@ class Sensors:
                 if kind is LaneKind.WALKINGAREA and lanes.junction_of(obj_lane) in crossing_junctions:
                     next_edge = libsumo.person.getNextEdge(oid)
             start = offsets.get(obj_lane)
+            angle = var[libsumo.VAR_ANGLE]
+            # On the path's lanes the path runs the lane's way: a vehicle there comes towards the ego only if it
+            # heads against its lane (after a U-turn the path runs back beside the ego's current lane, and the
+            # traffic on it heads towards the ego while driving away along the path).
+            against = (start is not None and category is not ObjectCategory.PEDESTRIAN
+                       and abs(relative_angle(angle, lanes.angle_at(obj_lane, lane_pos))) > ONCOMING_HEADING)
             objects.append(PerceivedObject.model_construct(
-                id=oid, category=category, x=x, y=y, angle=var[libsumo.VAR_ANGLE],
+                id=oid, category=category, x=x, y=y, angle=angle,
                 speed=max(var[libsumo.VAR_SPEED], 0.0), lane_id=obj_lane, lane_kind=kind,
                 length=max(length, 0.1), width=max(width, 0.1),
-                route_distance=None if start is None else start + lane_pos, signals=signals, next_edge=next_edge,
+                route_distance=None if start is None else start + lane_pos, against_lane=against,
+                signals=signals, next_edge=next_edge,
             ))
         self._partial_leader(objects, reach)
         foes = self._junction_foes(set(positions), links_by_lane, reach)
@@ -305,6 +313,10 @@ class Sensors:
             if obj.id == leader and obj.route_distance is None:
                 # getLeader's distance starts at the ego's front plus its minGap and ends at the leader's rear
                 obj.route_distance = gap + self._min_gap() + obj.length
+                # SUMO's leader may be on the superposed reverse edge of a two-way (bidi) road, coming towards
+                # the ego along its own lane's direction: only its heading against the ego's tells
+                ego_angle = libsumo.vehicle.getAngle(self.ego)
+                obj.against_lane = abs(relative_angle(obj.angle, ego_angle)) > ONCOMING_HEADING
                 return
 
     def _vclass(self) -> str:

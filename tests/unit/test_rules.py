@@ -10,6 +10,7 @@ from leapad_service.schemas import (
     JunctionFoe,
     LaneKind,
     MetaAction,
+    Motion,
     ObjectCategory,
     PathCrossing,
     PerceivedLight,
@@ -247,6 +248,18 @@ def test_a_road_user_coming_towards_the_ego_on_its_path_is_oncoming_not_a_leader
     assert still.action is MetaAction.STOP
     # the same road user driving away along the path is followed as before
     assert decide(describe(obj("o", 30.0, lane="e_0", angle=90.0, speed=8.0), speed=6.0)).action is MetaAction.AC
+
+
+def test_traffic_on_the_lane_after_a_u_turn_heads_towards_the_ego_but_drives_away_along_its_path():
+    # hamburg crossings_016: before a U-turn, cars on the lane the ego turns onto head towards it (178 deg) on
+    # the ego's path lanes; taken as oncoming ("TTC 1.8 s: stop before it"), System I stood until blocked
+    after_turn = obj("u", 28.0, lateral=7.7, lane="f_0", angle=270.0, speed=11.5)
+    after_turn.against_lane = False  # the sensors: it heads the way its lane (the path after the U-turn) runs
+    after_turn.route_distance = 46.0
+    scene = describe(after_turn, speed=1.0)
+    u = next(o for o in scene.objects if o.id == "u")
+    assert u.ttc is None and u.motion is not Motion.APPROACHING and "Coming towards you" not in u.reasoning
+    assert decide(scene).action is MetaAction.AC
 
 
 def test_a_vehicle_facing_the_ego_in_its_straight_path_close_ahead_blocks_it_whatever_its_lane():
