@@ -17,6 +17,7 @@ Answer in exactly this format and nothing else:
 ## Reasoning
 Key object: <the object the decision rests on: what, lane, gap or distance, motion>.
 Rule: <the traffic rule or speed bound that binds>.
+Ego: speed <v> m/s, target <v> m/s.
 ## Decision
 <one of: AC, DC, IDLE, STOP>
 """
@@ -32,6 +33,7 @@ You drive the ego car. Read the scene, learn from the solved examples, and answe
 ## Reasoning
 Key object: <what, lane, gap or distance, motion>.
 Rule: <the rule or speed bound that binds>.
+Ego: speed <v> m/s, target <v> m/s.
 ## Decision
 <one of: AC, DC, IDLE, STOP>
 """

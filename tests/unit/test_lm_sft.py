@@ -55,3 +55,31 @@ def test_lora_on_the_cpu_merges_into_a_plain_model_and_is_seeded(base):
     model = AutoModelForCausalLM.from_pretrained(root / "lora_a", local_files_only=True)
     assert type(model).__name__ == "LlamaForCausalLM"
     assert json.loads((root / "lora_a" / META_FILE).read_text())["training"]["lora"] is True
+
+
+def test_a_scene_too_long_for_the_context_is_left_out_of_training_not_fatal(base):
+    import random
+
+    import numpy as np
+
+    from leapad_service.chat_format.shots import COMPACT_SYSTEM_PROMPT, messages
+    from leapad_service.learning.hf import load
+    from leapad_service.learning.lm.prompt import chat_counter
+    from leapad_service.learning.lm.sft import _examples
+    from leapad_service.learning.lm.shots import ShotIndex
+
+    bank, root = base
+    tokenizer, _ = load(root / "base", "cpu")
+    index = ShotIndex.from_bank(bank, size=40)
+    count = chat_counter(tokenizer)
+    budget = max(count(messages(s.scene_text, [], COMPACT_SYSTEM_PROMPT)) for s in index.samples)
+    crowded = index.samples[0]
+    index.samples[0] = crowded.model_copy(update={"scene_text": crowded.scene_text * 3})  # a crowded junction
+    lengths = [count(messages(s.scene_text, [], COMPACT_SYSTEM_PROMPT)) for s in index.samples]
+    rows = np.arange(len(index))
+    neigh = {int(i): [] for i in rows}
+    examples, too_long = _examples(tokenizer, index, index, rows, 0, budget, random.Random(0), neigh,
+                                   COMPACT_SYSTEM_PROMPT)
+    assert too_long == sum(n > budget for n in lengths) == 1
+    assert len(examples) + too_long == len(index)
+    assert all(sum(label == -100 for label in labels) <= budget for _, labels in examples)

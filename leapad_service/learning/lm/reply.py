@@ -1,10 +1,12 @@
 """The compact reasoning format System I is fine-tuned to write: the key object, the rule that binds, the
-decision.
+ego's speed and target, the decision.
 
 The Analytic Process's reasoning R is a full analysis (every object, every speed bound); a small model that
 has to reproduce all of it at 2 Hz would be slow and often cut off before ``## Decision``. The compact reply
 keeps what the decision rests on, in the paper's ``## Reasoning`` / ``## Decision`` format, so the same strict
-parser reads it.
+parser reads it. The ego's speed and target come last because the meta-action is the comparison of the
+binding rule's speed with them (AC below it, DC above it): written next to the rule, a small model compares
+two numbers of its own reply instead of finding them again in a long scene.
 """
 
 from __future__ import annotations
@@ -66,7 +68,10 @@ def compact_reasoning(reasoning: str, scene: SceneDescription | None) -> str:
     words = _strip_ids(rule, scene).split()
     rule = " ".join(words[:_MAX_RULE_WORDS])
     key = describe_object(obj) if obj is not None else "none"
-    return f"Key object: {key}.\nRule: {rule.rstrip('.')}."
+    text = f"Key object: {key}.\nRule: {rule.rstrip('.')}."
+    if scene is not None:
+        text += f"\nEgo: speed {scene.ego.speed:.1f} m/s, target {scene.ego.target_speed:.1f} m/s."
+    return text
 
 
 def compact_reply(reasoning: str, decision: MetaAction, scene: SceneDescription | None) -> str:

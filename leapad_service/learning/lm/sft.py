@@ -25,7 +25,7 @@ from pydantic import BaseModel, Field
 from leapad_service.chat_format.prompt import prompt_id
 from leapad_service.chat_format.shots import COMPACT_SYSTEM_PROMPT, HEURISTIC_SYSTEM_PROMPT, messages
 from leapad_service.learning.hf import load, pick_device
-from leapad_service.learning.lm.prompt import chat_counter, fit_shots, prompt_ids
+from leapad_service.learning.lm.prompt import PromptBudgetError, chat_counter, fit_shots, prompt_ids
 from leapad_service.learning.lm.runtime import META_FILE, LMRunner, context_length
 from leapad_service.learning.lm.scratch import SCRATCH_FILE
 from leapad_service.learning.lm.shots import ShotIndex
@@ -74,19 +74,25 @@ def system_prompt_for(base: Path, choice: str) -> str:
 
 
 def _examples(tokenizer, index: ShotIndex, memory: ShotIndex, rows: np.ndarray, shots: int, budget: int,
-              rng: random.Random, neigh: dict, system: str) -> list[tuple[list[int], list[int]]]:
+              rng: random.Random, neigh: dict, system: str) -> tuple[list[tuple[list[int], list[int]]], int]:
+    """The epoch's examples, and how many samples were left out because their scene alone overflows the
+    context (the model can never answer those; at inference they are fallbacks, counted in the summary)."""
     count = chat_counter(tokenizer)
     eos = tokenizer.eos_token_id
-    out = []
+    out, too_long = [], 0
     for i in rows:
         n = rng.randint(0, shots)
         sample = index.samples[i]
         hits = neigh[int(i)][:n]
-        used, _ = fit_shots(sample.scene_text, memory.shots(hits), count, budget, system)
+        try:
+            used, _ = fit_shots(sample.scene_text, memory.shots(hits), count, budget, system)
+        except PromptBudgetError:
+            too_long += 1
+            continue
         p = prompt_ids(tokenizer, messages(sample.scene_text, used, system))
         r = tokenizer(index.replies[i], add_special_tokens=False)["input_ids"] + [eos]
         out.append((p + r, [-100] * len(p) + r))
-    return out
+    return out, too_long
 
 
 def _batches(examples: list, batch_size: int, rng: random.Random) -> list[list[int]]:
@@ -160,7 +166,13 @@ def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig, progre
     pad = tokenizer.pad_token_id
     losses, step, stopped_early, tokens_seen = [], 0, False, 0
     for epoch in range(cfg.epochs):
-        examples = _examples(tokenizer, index, memory, train_rows, cfg.shots, budget, rng, neigh, system)
+        examples, too_long = _examples(tokenizer, index, memory, train_rows, cfg.shots, budget, rng, neigh, system)
+        if not examples:
+            raise ValueError(f"no training sample's scene fits the {budget} prompt tokens the context leaves: "
+                             "use a model with a longer context")
+        if too_long and epoch == 0:
+            log.warning("train-lm: %d of %d samples left out, their scene alone exceeds the %d prompt tokens of "
+                        "the context", too_long, len(train_rows), budget)
         batches = _batches(examples, cfg.batch_size, rng)
         for b, batch_ids in enumerate(batches):
             batch = [examples[i] for i in batch_ids]
@@ -206,7 +218,8 @@ def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig, progre
         "retrieval_key": resolve_key(cfg.retrieval_key, name), "config": cfg.model_dump(),
         "bank": {"url": bank.cfg.url, "revision": bank.revision(), "encoder": name, "dim": dim},
         "training": {"device": device, "bf16": bf16, "lora": use_lora, "gradient_checkpointing": ckpt,
-                     "examples_per_epoch": int(len(train_rows)), "val_samples": int(len(val_rows)),
+                     "examples_per_epoch": len(examples), "too_long_for_context": too_long,
+                     "val_samples": int(len(val_rows)),
                      "steps": step, "planned_steps": total_steps, "stopped_at_time_limit": stopped_early,
                      "first_loss": round(losses[0], 4), "last_loss": round(float(np.mean(losses[-20:])), 4),
                      "tokens": tokens_seen, "seconds": round(train_s, 1),
