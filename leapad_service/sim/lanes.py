@@ -6,6 +6,8 @@ crossings are ``:J_cN_0`` and walking areas ``:J_wN_0`` of junction ``J``.
 
 from __future__ import annotations
 
+import bisect
+import itertools
 import math
 
 from leapad_service.schemas import LaneKind
@@ -23,6 +25,7 @@ class LaneCache:
         self._width: dict[str, float] = {}
         self._speed: dict[str, float] = {}
         self._shape: dict[str, tuple[tuple[float, float], ...]] = {}
+        self._segment_ends: dict[str, tuple[float, ...]] = {}
         self._kind: dict[str, LaneKind] = {}
         self._next: dict[str, str] = {}
         self._chain: dict[str, tuple[str, ...]] = {}
@@ -69,14 +72,14 @@ class LaneCache:
         shape = self.shape(lane_id)
         if len(shape) < 2:
             return 0.0
-        seglens = [math.dist(a, b) for a, b in zip(shape, shape[1:], strict=False)]
+        ends = self._segment_ends.get(lane_id)
+        if ends is None:
+            ends = self._segment_ends[lane_id] = tuple(itertools.accumulate(
+                math.dist(a, b) for a, b in itertools.pairwise(shape)))
         # SUMO's lane positions run along the lane's length, which may differ from its drawn geometry
-        along = pos * sum(seglens) / max(self.length(lane_id), 1e-6)
-        for (a, b), seg in zip(zip(shape, shape[1:], strict=False), seglens, strict=False):
-            if along <= seg:
-                return heading_of(a, b)
-            along -= seg
-        return heading_of(shape[-2], shape[-1])
+        along = pos * ends[-1] / max(self.length(lane_id), 1e-6)
+        i = min(bisect.bisect_left(ends, along), len(ends) - 1)
+        return heading_of(shape[i], shape[i + 1])
 
     def kind(self, lane_id: str) -> LaneKind:
         """Road, sidewalk, crossing or walking area."""
