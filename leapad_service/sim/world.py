@@ -32,6 +32,8 @@ EXECUTOR_LANE_CHANGE_MODE = 0
 _APPROACH_MARGIN_M = 1.0
 #: a lane with a vehicle standing this close ahead is not changed into [m]; slower than _STANDING it stands [m/s]
 _BLOCKED_LANE_M, _STANDING = 15.0, 0.3
+#: an oncoming road user that the ego and it would close in on within this long blocks a change into its lane [s]
+_ONCOMING_HORIZON_S, _ONCOMING_LOOKAHEAD_M = 4.0, 100.0
 
 
 @dataclass(frozen=True)
@@ -289,5 +291,38 @@ class SumoWorld:
         leaders = v.getNeighbors(self.ego, 0b011 if direction < 0 else 0b010)
         if any(gap < _BLOCKED_LANE_M and v.getSpeed(other) < _STANDING for other, gap in leaders):
             return False
+        if self._oncoming_in(self._state[libsumo.VAR_LANE_ID], direction):
+            return False
         v.changeLaneRelative(self.ego, direction, self.settings.step_length)
         return True
+
+    def _oncoming_in(self, lane_id: str, direction: int) -> bool:
+        """Whether a road user drives or stands towards the ego, close ahead, in the target lane or its
+        continuation along the route: on a two-way (bidi) lane the oncoming traffic shares the lane, and
+        SUMO's neighbour query does not report it. The lookahead is the distance both close in
+        ``_ONCOMING_HORIZON_S``, at least ``_BLOCKED_LANE_M`` and at most ``_ONCOMING_LOOKAHEAD_M``."""
+        v, lane = libsumo.vehicle, libsumo.lane
+        edge, index = lane_id.rsplit("_", 1)
+        target = f"{edge}_{int(index) + direction}"
+        chain: tuple[str, ...] = (target,)
+        for best in v.getBestLanes(self.ego):
+            if best[0] == target:
+                chain += tuple(best[5])
+                break
+        ego_pos, ego_speed = self._state[libsumo.VAR_LANEPOSITION], self._state[libsumo.VAR_SPEED]
+        ego_length = v.getLength(self.ego)
+        start = 0.0  # where each lane of the chain begins, in the target lane's coordinates
+        for lane_ahead in chain:
+            length = self._lane(lane_ahead)[0]
+            if start - ego_pos > _ONCOMING_LOOKAHEAD_M:
+                break
+            bidi = lane.getBidiLane(lane_ahead)
+            if bidi:
+                for other in lane.getLastStepVehicleIDs(bidi):
+                    front = start + length - v.getLanePosition(other)  # its front, facing the ego
+                    ahead = front - ego_pos
+                    reach = max(_BLOCKED_LANE_M, (ego_speed + v.getSpeed(other)) * _ONCOMING_HORIZON_S)
+                    if front + v.getLength(other) > ego_pos - ego_length and ahead < reach:
+                        return True
+            start += length
+        return False

@@ -13,6 +13,7 @@ from leapad_service.schemas import (
     Motion,
     ObjectCategory,
     PathCrossing,
+    PathRelation,
     PerceivedLight,
     PerceivedStopSign,
     RouteContext,
@@ -188,6 +189,27 @@ def test_a_vehicle_standing_with_room_ahead_of_it_is_passed_by_the_free_lane():
     assert decide(describe(parked, beside, route=route, speed=0.0, waiting=20.0)).action is MetaAction.STOP
     single = RouteContext(junction_distance=80.0, link_state="M")
     assert decide(describe(parked, route=single, speed=0.0, waiting=20.0)).action is MetaAction.STOP
+
+
+def test_a_road_user_standing_face_to_face_on_a_two_way_lane_is_passed_by_the_free_lane():
+    """On a lane shared by both directions (SUMO bidi) a cyclist waiting for the ego to clear its way faces it
+    across a small junction: the two would wait for each other until the blocked limit."""
+    def cyclist(angle):
+        # driving along its own (reverse) lane: not against its lane, as the sensors report a bidi occupant
+        bike = obj("bike", 5.5, lane="f_0", category=ObjectCategory.BICYCLE, angle=angle, speed=0.0)
+        return bike.model_copy(update={"against_lane": False, "length": 1.6, "width": 0.7})
+
+    route = RouteContext(junction_distance=2.4, link_state="g", lanes_right=1, future_lanes=["f_0"])
+    facing = describe(cyclist(270.0), route=route, speed=0.0, waiting=20.0)
+    assert next(o for o in facing.objects if o.id == "bike").path is PathRelation.LEADER
+    d = decide(facing)
+    assert d.action is MetaAction.LCR and "facing me" in d.reasoning and "bike" in d.objects
+    # not before the patience is used up; and one heading the ego's way is a queue at the junction: wait
+    assert decide(describe(cyclist(270.0), route=route, speed=0.0, waiting=5.0)).action is MetaAction.STOP
+    assert decide(describe(cyclist(90.0), route=route, speed=0.0, waiting=20.0)).action is MetaAction.STOP
+    # with no lane beside the ego's there is nowhere to go
+    single = route.model_copy(update={"lanes_right": 0})
+    assert decide(describe(cyclist(270.0), route=single, speed=0.0, waiting=20.0)).action is MetaAction.STOP
 
 
 def test_reasoning_round_trips_through_the_paper_format():

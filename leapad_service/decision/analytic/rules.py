@@ -40,6 +40,7 @@ PLANNING_ACCEL = 2.0  #: acceleration the ego is assumed to use when estimating 
 FOE_DECEL = 4.0  #: deceleration a vehicle that must give way is expected to manage [m/s^2]
 PASS_BESIDE = 4.0  #: [m/s] passing speed beside pedestrians who stand or wait next to the path
 CLEAR_OF_PATH_M = 0.3  #: a standing road user this far outside the ego's footprint can be crept past [m]
+FACING_DEG = 135.0  #: a road user heading more than this away from the ego's heading faces it [deg]
 #: Below this speed a hard bound is honoured to within HARD_SLACK. A hard bound this low comes from a stop point
 #: a few metres ahead (stop_speed(4.8 m) = 3 m/s), so an excess of half a metre per second over one decision
 #: period eats most of the margin left; at higher speeds the bound has seconds of room and the wider tolerance
@@ -352,7 +353,10 @@ class RuleReasoner:
                 or blocker.speed >= MOVING or blocker.gap is None or blocker.gap > 15.0):
             return None
         front = blocker.gap + (blocker.box.length if blocker.box else 4.5)
-        if route.junction_distance is not None and route.junction_distance < front + 5.0:
+        # One that faces the ego on its lane (a two-way lane) waits for the ego to clear its way: the two stand
+        # face to face, whatever the junction or the traffic behind it does, until one of them gives way.
+        facing = blocker.box is not None and abs(blocker.box.heading) > FACING_DEG
+        if not facing and route.junction_distance is not None and route.junction_distance < front + 5.0:
             return None  # waiting at the junction's entry: a queue, not an obstacle
         for o in scene.objects:
             if o.id == blocker.id:
@@ -360,7 +364,7 @@ class RuleReasoner:
             ahead = o.distance if o.gap is None else o.gap
             if o.category is ObjectCategory.TRAFFIC_LIGHT and o.state in ("red", "yellow") and ahead < front + 10.0:
                 return None  # it waits at a red light
-            if o.path is PathRelation.LEADER and o.speed < MOVING and front < ahead < front + 8.0:
+            if not facing and o.path is PathRelation.LEADER and o.speed < MOVING and front < ahead < front + 8.0:
                 return None  # a queue stands ahead of it
         sides = [(1, route.lanes_left, LaneRelation.LEFT), (-1, route.lanes_right, LaneRelation.RIGHT)]
         sides.sort(key=lambda s: (-(s[0] * route.lane_change > 0), -s[0]))  # towards the route first, then left
@@ -371,8 +375,9 @@ class RuleReasoner:
                             and o.speed < blocker.speed + 2.0 for o in scene.objects)
             if not side_busy:
                 action = MetaAction.LCL if direction > 0 else MetaAction.LCR
+                why = ("facing me: it waits for me to clear its way" if facing else "with room ahead of it")
                 return action, Bound(binding.speed, True, f"{_who(blocker)} has stood {blocker.gap:.1f} m ahead in my "
-                                     f"lane for {ego.waiting_s:.0f} s with room ahead of it: change to the "
+                                     f"lane for {ego.waiting_s:.0f} s {why}: change to the "
                                      f"{label.value} to pass it", blocker.id)
         return None
 
