@@ -27,6 +27,7 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     │   └── SampleNotFoundError (+ KeyError)      memory.bank: no sample with that id
     ├── PageError                                 dashboard.web: a dashboard request that cannot be served
     ├── PromptBudgetError (ValueError)            learning.lm.prompt: system prompt and scene overflow context
+    ├── RelabelError (ValueError)                 evaluation.relabel: no System I run to relabel
     ├── ReplayError (ValueError)                  replay: a replay that cannot be made
     ├── ReplyFormatError (ValueError)             chat_format.prompt: a reply off the output format
     ├── ResultsFileError (ValueError)             evaluation.results: a results.json not in the schema

@@ -235,6 +235,7 @@ class SampleSource(StrEnum):
     ANALYTIC = "analytic"
     REFLECTION = "reflection"
     IMPORT = "import"
+    RELABEL = "relabel"  #: the Analytic Process's decision on a scene that System I met (DAgger)
 
 
 def _non_finite_at(value: object, path: str = "") -> str | None:

@@ -12,7 +12,7 @@ import typer
 from leapad_service.cli.adapt import adapt_cmd, inputs_cmd, table5_cmd
 from leapad_service.cli.experiments import experiment_app
 from leapad_service.cli.lm import lm_init_cmd, train_encoder_cmd, train_lm_cmd
-from leapad_service.cli.memory import MEMORY_HELP, accumulate_cmd, db_app, memory_app
+from leapad_service.cli.memory import MEMORY_HELP, accumulate_cmd, db_app, memory_app, relabel_cmd
 from leapad_service.cli.scenarios import scenarios_app
 from leapad_service.config import get_settings, with_overrides
 from leapad_service.evaluation.cases import CaseSelectionError, select_cases
@@ -324,6 +324,7 @@ app.add_typer(experiment_app, name="experiment")
 app.add_typer(db_app, name="db")
 app.add_typer(scenarios_app, name="scenarios")
 app.command("accumulate")(accumulate_cmd)
+app.command("relabel")(relabel_cmd)
 app.command("lm-init")(lm_init_cmd)
 app.command("train-lm")(train_lm_cmd)
 app.command("train-encoder")(train_encoder_cmd)

@@ -48,7 +48,7 @@ def _filter(town, source, decision, withdrawn, text) -> SampleFilter:
 
 
 Town = Annotated[str | None, typer.Option(help="only this town")]
-Source = Annotated[str | None, typer.Option(help="only this source: analytic, reflection, import")]
+Source = Annotated[str | None, typer.Option(help="only this source: analytic, reflection, import, relabel")]
 Decision = Annotated[str | None, typer.Option(help="only this decision: AC, DC, IDLE, STOP")]
 Withdrawn = Annotated[str, typer.Option(help="withdrawn samples: exclude, include or only")]
 
@@ -213,3 +213,33 @@ def accumulate_cmd(
     typer.echo(f"run {run}: added {added} samples; bank now {json.dumps(bank.stats()['by_town'])}")
     if summary.failed:
         raise typer.Exit(code=1)
+
+
+def relabel_cmd(
+    runs: Annotated[list[Path], typer.Argument(help="results folders of System I runs (`leapad eval --out`)")],
+    memory: MemoryUrl = None,
+    run_id: Annotated[str | None, typer.Option(help="id stored with every sample (default: new)")] = None,
+) -> None:
+    """The Analytic Process decides again on every scene a System I run met, and the bank stores its
+    (scene, reasoning, decision) samples (DAgger): experience of the states the student reaches by its own
+    errors, which the teacher's drives never visit. Train on the bank afterwards (`leapad train`)."""
+    from leapad_service.decision.analytic.agent import AnalyticAgent
+    from leapad_service.evaluation.relabel import RelabelError, relabel_run
+    from leapad_service.evaluation.results import ResultsFileError
+
+    settings = _settings(memory)
+    bank = open_bank(memory)
+    teacher = AnalyticAgent(settings)
+    run = run_id or uuid.uuid4().hex[:12]
+    try:
+        for run_dir in runs:
+            try:
+                s = relabel_run(run_dir, bank, teacher, run_id=run)
+            except (RelabelError, ResultsFileError) as exc:
+                raise typer.BadParameter(str(exc)) from exc
+            typer.echo(f"{run_dir}: {s.cases} cases, {s.frames} frames, the driver decided as the teacher in "
+                       f"{s.agreement:.1%}; {s.samples} samples, {s.added} new")
+    finally:
+        teacher.close()
+        bank.close()
+    typer.echo(f"run {run}: bank now {json.dumps(bank.stats()['by_source'])}")
