@@ -19,6 +19,8 @@ from leapad_service.schemas import (
     MetaAction,
     Motion,
     ObjectCategory,
+    PathRelation,
+    RightOfWay,
     SceneDescription,
 )
 
@@ -36,12 +38,17 @@ LANES = list(LaneRelation)
 MOTIONS = list(Motion)
 COLOURS = ["red", "yellow", "green", "off"]
 MANOEUVRES = list(Manoeuvre)
+PATHS = list(PathRelation)
+RIGHTS_OF_WAY = list(RightOfWay)
 LINK_STATES = ["M", "m", "=", "s", "w", "G", "g", "r", "y", "o", "O", "Z", ""]
 DIST_SCALE = 60.0  # [m] distances are fed divided by this
 SPEED_SCALE = 14.0  # [m/s]
 TTC_CAP = 10.0  # [s]
+DECEL_CAP = 10.0  # [m/s^2] the deceleration needed to stop before an object is fed divided by this
+#: the least room the stopping deceleration is computed for, so that a standing ego at the line stays finite [m]
+_MIN_ROOM = 0.5
 
-OBJECT_DIM = len(CATEGORIES) + len(LANES) + len(MOTIONS) + len(COLOURS) + 9
+OBJECT_DIM = len(CATEGORIES) + len(LANES) + len(MOTIONS) + len(COLOURS) + 9 + len(PATHS) + len(RIGHTS_OF_WAY) + 10
 EGO_DIM = 5 + len(MANOEUVRES) + len(LINK_STATES) + 2
 _TOKEN = re.compile(r"[a-z]+|\d+")
 
@@ -50,11 +57,18 @@ def _one_hot(values: list, value) -> list[float]:
     return [1.0 if v == value else 0.0 for v in values]
 
 
-def object_features(obj: CriticalObject) -> list[float]:
-    """Category, lane, motion, light colour, then scaled distance, box, speed, gap, closing speed and TTC."""
+def object_features(obj: CriticalObject, ego_speed: float = 0.0) -> list[float]:
+    """Category, lane, motion, light colour, then scaled distance, box, speed, gap, closing speed and TTC; how its
+    path meets the ego's, who has the right of way and where and when each reaches the conflict area; and the
+    deceleration the ego needs to stop before it. These are what the Analytic Process decides from (the path
+    relation, the conflict times, whether a comfortable stop is still possible), so the student reads them
+    too instead of inferring them from distances alone."""
     box = obj.box
     gap = obj.gap if obj.gap is not None else DIST_SCALE
     ttc = min(obj.ttc, TTC_CAP) if obj.ttc is not None else TTC_CAP
+    c = obj.conflict
+    room = obj.gap if obj.gap is not None else (c.ego_distance if c is not None else obj.distance)
+    decel = ego_speed * ego_speed / (2.0 * max(room, _MIN_ROOM))
     return [
         *_one_hot(CATEGORIES, obj.category), *_one_hot(LANES, obj.lane), *_one_hot(MOTIONS, obj.motion),
         *_one_hot(COLOURS, obj.state),
@@ -62,7 +76,23 @@ def object_features(obj: CriticalObject) -> list[float]:
         (box.x if box else obj.distance) / DIST_SCALE, (box.y if box else 0.0) / 10.0,
         obj.speed / SPEED_SCALE, min(gap, DIST_SCALE) / DIST_SCALE, 1.0 if obj.gap is not None else 0.0,
         obj.closing_speed / SPEED_SCALE, ttc / TTC_CAP, 1.0 if obj.ttc is not None else 0.0,
+        *_one_hot(PATHS, obj.path), *_one_hot(RIGHTS_OF_WAY, c.right_of_way if c is not None else None),
+        1.0 if c is not None else 0.0,
+        *(_conflict_features(c) if c is not None else [1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 0.0]),
+        min(decel, DECEL_CAP) / DECEL_CAP,
     ]
+
+
+def _conflict_features(c) -> list[float]:
+    """Where the conflict area lies along each path and when each party reaches it (missing time: capped)."""
+    def dist(d: float) -> float:
+        return max(min(d, DIST_SCALE), -DIST_SCALE) / DIST_SCALE
+
+    def time(t: float | None) -> list[float]:
+        return [min(t, TTC_CAP) / TTC_CAP, 1.0] if t is not None else [1.0, 0.0]
+
+    return [dist(c.ego_distance), dist(c.ego_exit), dist(c.other_distance), dist(c.other_exit),
+            *time(c.ego_time), *time(c.other_time)]
 
 
 def ego_features(scene: SceneDescription) -> list[float]:
@@ -142,7 +172,7 @@ def scene_tensors(scene: SceneDescription, vocab: Vocabulary, mode: str = "full"
     ego = np.zeros(EGO_DIM, dtype=np.float32)
     if mode == "full":
         for i, obj in enumerate(sorted(scene.objects, key=lambda o: o.distance)[:MAX_OBJECTS]):
-            objs[i] = object_features(obj)
+            objs[i] = object_features(obj, scene.ego.speed)
             mask[i] = 1.0
         ego = np.asarray(ego_features(scene), dtype=np.float32)
     return SceneTensors(objs, mask, ego, vocab.encode(input_text(scene.text, scene.caption, mode), token_width(mode)))

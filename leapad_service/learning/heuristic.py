@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 from typing import ClassVar
 
 import numpy as np
 
 from leapad_service.config import Settings
-from leapad_service.learning.features import ACTIONS
+from leapad_service.learning.features import ACTIONS, Vocabulary
 from leapad_service.learning.inference import NumpyHeuristic
 from leapad_service.learning.memory_set import MemorySet, scene_arrays
 from leapad_service.learning.retrieval import EmbeddingCache, resolve_key, scene_key
@@ -25,6 +26,32 @@ def key_object(scene: SceneDescription) -> CriticalObject | None:
     return min(pool, key=lambda o: o.gap if o.gap is not None else o.distance) if pool else None
 
 
+def checkpoint_paths(path: Path) -> list[Path]:
+    """The checkpoint folder itself, or, for a folder of checkpoints (``leapad demo``'s ``heuristic/`` with one
+    per training seed), each of them in name order: an ensemble."""
+    if (path / "checkpoint.json").is_file() or not path.is_dir():
+        return [path]
+    members = sorted(p for p in path.iterdir() if (p / "checkpoint.json").is_file())
+    return members or [path]
+
+
+def _encode_memories(net: NumpyHeuristic, m: MemorySet, batch: int = 2048) -> np.ndarray:
+    parts = [net.encode(m.objects[i:i + batch], m.mask[i:i + batch], m.ego[i:i + batch], m.tokens[i:i + batch])
+             for i in range(0, len(m), batch)]
+    return np.concatenate(parts) if parts else np.zeros((0, net.hidden), dtype=np.float32)
+
+
+@dataclass(frozen=True)
+class _Member:
+    """One checkpoint of the agent, with its memories encoded by its own vocabulary and weights."""
+
+    path: Path
+    net: NumpyHeuristic
+    vocab: Vocabulary
+    memory: MemorySet
+    codes: np.ndarray
+
+
 class HeuristicAgent:
     """System I: fast decisions from experience; every decision says which memories and object it used."""
 
@@ -37,35 +64,44 @@ class HeuristicAgent:
         if not hs.model:
             raise CheckpointError("the heuristic agent needs a model: --model PATH (a `leapad train` checkpoint)")
         self.model_path = Path(hs.model)
-        self.model, self.vocab, self.meta = load_checkpoint(self.model_path)
+        paths = checkpoint_paths(self.model_path)
+        loaded = [load_checkpoint(p) for p in paths]
+        self.meta = loaded[0][2]
         bank = MemoryBank(settings.memory)
         name, dim = bank.bank_encoder()
-        trained = self.meta.get("bank", {})
-        if name and trained.get("encoder") and (name, dim) != (trained["encoder"], trained["dim"]):
-            raise CheckpointError(f"{self.model_path} was trained on {trained['encoder']} embeddings, the bank "
-                                  f"holds {name}: re-embed the bank or retrain")
+        configs = {(m.get("config", {}).get("input", "full"), m.get("config", {}).get("retrieval_key", "auto"))
+                   for _, _, m in loaded}
+        if len(configs) > 1:
+            raise CheckpointError(f"{self.model_path}: the checkpoints read different inputs or retrieval keys "
+                                  f"({sorted(configs)}); an ensemble needs one")
+        for path, (_, _, meta) in zip(paths, loaded, strict=True):
+            trained = meta.get("bank", {})
+            if name and trained.get("encoder") and (name, dim) != (trained["encoder"], trained["dim"]):
+                raise CheckpointError(f"{path} was trained on {trained['encoder']} embeddings, the bank "
+                                      f"holds {name}: re-embed the bank or retrain")
         filt = SampleFilter(town=hs.memory_town, exclude_town=hs.exclude_town)
         config = self.meta.get("config", {})
         self.mode = config.get("input", "full")
         # the checkpoint's own key unless the settings name one
         key = hs.retrieval_key if hs.retrieval_key != "auto" else config.get("retrieval_key", "auto")
         self.key = resolve_key(key, name)
-        self.memory, _ = MemorySet.from_bank(bank, self.vocab, filt, size=hs.memory_size,
-                                             exact_limit=hs.exact_limit, mode=self.mode, key=self.key)
-        self.net = NumpyHeuristic(self.model)
-        self.codes = self._encode_memories()
+        self.members: list[_Member] = []
+        for path, (model, vocab, meta) in zip(paths, loaded, strict=True):
+            memory, _ = MemorySet.from_bank(bank, vocab, filt, size=hs.memory_size, exact_limit=hs.exact_limit,
+                                            mode=self.mode, key=self.key)
+            net = NumpyHeuristic(model)
+            self.members.append(_Member(path, net, vocab, memory, _encode_memories(net, memory)))
+        # every member's memory set holds the same samples in the same (content) order: one retrieval serves all
+        self.memory = self.members[0].memory
+        if any(not np.array_equal(m.memory.ids, self.memory.ids) for m in self.members[1:]):
+            raise CheckpointError(f"{self.model_path}: the members' memory sets differ")
         self.encoder = bank.encoder
         bank.close()
         self.shots = hs.shots
         self.scenes = SceneBuilder(settings.perception)
         self._embed = EmbeddingCache(self.encoder)
-        self.model_name = f"{self.meta.get('kind')}@{self.model_path.name}"
-
-    def _encode_memories(self, batch: int = 2048) -> np.ndarray:
-        m = self.memory
-        parts = [self.net.encode(m.objects[i:i + batch], m.mask[i:i + batch], m.ego[i:i + batch],
-                                 m.tokens[i:i + batch]) for i in range(0, len(m), batch)]
-        return np.concatenate(parts) if parts else np.zeros((0, self.net.hidden), dtype=np.float32)
+        names = "+".join(p.name for p in paths)
+        self.model_name = f"{self.meta.get('kind')}@{names}"
 
     def reset(self, case: CaseSpec) -> None:
         """Nothing per episode: the model and memories are fixed while driving."""
@@ -80,15 +116,11 @@ class HeuristicAgent:
         return self.decide_scene(self.scenes.describe(observation))
 
     def decide_scene(self, scene: SceneDescription) -> Decision:
-        """Decide on an already described scene (what the heuristic service receives)."""
-        hits = self.memory.neighbours(self._embed(scene_key(scene, self.key)), self.shots)
+        """Decide on an already described scene (what the heuristic service receives). An ensemble averages its
+        members' action probabilities (and attention, for the explanation)."""
+        hits = self.retrieve(scene)
         rows = [r for r, _ in hits]
-        logits, attention = self.net.forward(
-            scene_arrays([scene], self.vocab, self.mode), self.codes[rows], self.memory.decisions[rows],
-            np.asarray([s for _, s in hits], dtype=np.float32),
-        )
-        probs = np.exp(logits - logits.max())
-        probs /= probs.sum()
+        probs, attention = self.probabilities(scene, hits)
         action = ACTIONS[int(probs.argmax())]
         decision = Decision(action=action, reasoning=self._explain(scene, hits, attention, probs, action),
                             memories=[int(self.memory.ids[r]) for r in rows], backend="heuristic",
@@ -96,6 +128,25 @@ class HeuristicAgent:
         obj = key_object(scene)
         decision.objects = [obj.id] if obj else []
         return decision
+
+    def retrieve(self, scene: SceneDescription) -> list[tuple[int, float]]:
+        """The top-k memories for ``scene``: (row in the memory set, similarity)."""
+        return self.memory.neighbours(self._embed(scene_key(scene, self.key)), self.shots)
+
+    def probabilities(self, scene: SceneDescription, hits: list[tuple[int, float]]) -> tuple[np.ndarray, np.ndarray]:
+        """The action probabilities (in ``ACTIONS`` order) and the attention over ``hits``, averaged over the
+        members."""
+        rows = [r for r, _ in hits]
+        scores = np.asarray([s for _, s in hits], dtype=np.float32)
+        probs = np.zeros(len(ACTIONS), dtype=np.float64)
+        attention = np.zeros(len(rows), dtype=np.float64)
+        for m in self.members:
+            logits, att = m.net.forward(scene_arrays([scene], m.vocab, self.mode), m.codes[rows],
+                                        m.memory.decisions[rows], scores)
+            p = np.exp(logits - logits.max())
+            probs += p / p.sum()
+            attention += att
+        return probs / len(self.members), attention / len(self.members)
 
     def _explain(self, scene: SceneDescription, hits, attention: np.ndarray, probs: np.ndarray, action) -> str:
         lines = []

@@ -23,7 +23,7 @@ from sqlalchemy import select
 from leapad_service.memory.bank import MemoryBank, SampleFilter, default_index_path
 from leapad_service.memory.models import SampleRow
 
-FORMAT = 2
+FORMAT = 3  #: 3: the object features of CHECKPOINT_VERSION 2
 KEEP = 4  #: newest entries kept per bank
 
 

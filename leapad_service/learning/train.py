@@ -27,7 +27,7 @@ from leapad_service.learning.memory_set import MemorySet
 from leapad_service.learning.model import HeuristicNet
 from leapad_service.memory.bank import MemoryBank, SampleFilter
 
-CHECKPOINT_VERSION = 1
+CHECKPOINT_VERSION = 2  #: 2: object features carry the path relation, the conflict times and the stopping deceleration
 
 
 class TrainConfig(BaseModel):
@@ -170,7 +170,8 @@ def load_checkpoint(path: Path) -> tuple[HeuristicNet, Vocabulary, dict]:
     meta = json.loads(meta_path.read_text())
     if meta.get("version") != CHECKPOINT_VERSION or meta.get("kind") != "leapad-heuristic-net":
         raise CheckpointError(f"{path}: checkpoint format {meta.get('kind')} v{meta.get('version')} is not "
-                              f"leapad-heuristic-net v{CHECKPOINT_VERSION}")
+                              f"leapad-heuristic-net v{CHECKPOINT_VERSION}: its input features differ, train it again "
+                              f"with `leapad train`")
     vocab = Vocabulary(meta["vocabulary"])
     model = HeuristicNet(len(vocab), meta["hidden"])
     model.load_state_dict(torch.load(weights, map_location="cpu", weights_only=True))

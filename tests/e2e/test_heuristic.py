@@ -13,7 +13,15 @@ from leapad_service.config import MemorySettings, Settings
 from leapad_service.evaluation.accumulate import accumulate
 from leapad_service.learning.inference import NumpyHeuristic
 from leapad_service.learning.memory_set import MemorySet, evenly_spaced
-from leapad_service.learning.train import CheckpointError, TrainConfig, load_checkpoint, train, untrained_checkpoint
+from leapad_service.learning.heuristic import HeuristicAgent
+from leapad_service.learning.train import (
+    CHECKPOINT_VERSION,
+    CheckpointError,
+    TrainConfig,
+    load_checkpoint,
+    train,
+    untrained_checkpoint,
+)
 from leapad_service.memory.bank import MemoryBank
 
 pytestmark = pytest.mark.sumo
@@ -41,7 +49,7 @@ def test_training_is_reproducible_and_writes_a_versioned_checkpoint(small_bank):
     assert all(torch.equal(w1[k], w2[k]) for k in w1)
     assert m1["train_loss"] == m2["train_loss"] and len(m1["train_loss"]) == 3
     meta = json.loads((root / "a" / "checkpoint.json").read_text())
-    assert meta["version"] == 1 and meta["config"]["seed"] == 7 and meta["vocabulary"]
+    assert meta["version"] == CHECKPOINT_VERSION and meta["config"]["seed"] == 7 and meta["vocabulary"]
     assert meta["bank"]["encoder"].startswith("wordllama") and meta["metrics"]["samples"] == bank.count()
     other = train(bank, root / "c", TrainConfig(epochs=3, seed=8, val_fraction=0.0))
     assert other["train_loss"] != m1["train_loss"]
@@ -68,6 +76,30 @@ def test_numpy_inference_matches_the_torch_model(small_bank):
             t_logits, t_att = model({k: torch.from_numpy(v) for k, v in scene.items()}, mem)
         np.testing.assert_allclose(logits, t_logits[0].numpy(), rtol=1e-4, atol=1e-4)
         np.testing.assert_allclose(att, t_att[0].numpy()[: len(hits)], rtol=1e-4, atol=1e-5)
+
+
+def test_a_folder_of_checkpoints_is_an_ensemble_that_averages_its_members(small_bank):
+    bank, root = small_bank
+    for seed in (0, 1):
+        train(bank, root / "ens" / f"seed{seed}", TrainConfig(epochs=2, seed=seed, val_fraction=0.0))
+
+    def agent(path):
+        return HeuristicAgent(Settings(memory={"url": bank.cfg.url}, heuristic={"model": str(path), "shots": 2}))
+
+    ens, first, second = agent(root / "ens"), agent(root / "ens" / "seed0"), agent(root / "ens" / "seed1")
+    assert len(ens.members) == 2 and ens.model_name.endswith("@seed0+seed1") and len(first.members) == 1
+    differ = 0
+    for sample in list(bank.iter_samples())[:30]:
+        hits = ens.retrieve(sample.scene)
+        p_ens, _ = ens.probabilities(sample.scene, hits)
+        p1, _ = first.probabilities(sample.scene, hits)
+        p2, _ = second.probabilities(sample.scene, hits)
+        np.testing.assert_allclose(p_ens, (p1 + p2) / 2, rtol=1e-6)
+        differ += not np.allclose(p1, p2, atol=1e-3)
+        assert ens.decide_scene(sample.scene).model == ens.model_name
+    assert differ  # two seeds are two models, so the average is not one of them
+    for a in (ens, first, second):
+        a.close()
 
 
 def test_heuristic_agent_drives_with_grounded_reasoning(small_bank, constructed_cases, tmp_path):
