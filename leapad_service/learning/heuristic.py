@@ -86,7 +86,7 @@ class HeuristicAgent:
         key = hs.retrieval_key if hs.retrieval_key != "auto" else config.get("retrieval_key", "auto")
         self.key = resolve_key(key, name)
         self.members: list[_Member] = []
-        for path, (model, vocab, meta) in zip(paths, loaded, strict=True):
+        for path, (model, vocab, _meta) in zip(paths, loaded, strict=True):
             memory, _ = MemorySet.from_bank(bank, vocab, filt, size=hs.memory_size, exact_limit=hs.exact_limit,
                                             mode=self.mode, key=self.key)
             net = NumpyHeuristic(model)

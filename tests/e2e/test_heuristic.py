@@ -11,9 +11,9 @@ import torch
 
 from leapad_service.config import MemorySettings, Settings
 from leapad_service.evaluation.accumulate import accumulate
+from leapad_service.learning.heuristic import HeuristicAgent
 from leapad_service.learning.inference import NumpyHeuristic
 from leapad_service.learning.memory_set import MemorySet, evenly_spaced
-from leapad_service.learning.heuristic import HeuristicAgent
 from leapad_service.learning.train import (
     CHECKPOINT_VERSION,
     CheckpointError,
