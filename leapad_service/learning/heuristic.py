@@ -45,7 +45,6 @@ def _encode_memories(net: NumpyHeuristic, m: MemorySet, batch: int = 2048) -> np
 class _Member:
     """One checkpoint of the agent, with its memories encoded by its own vocabulary and weights."""
 
-    path: Path
     net: NumpyHeuristic
     vocab: Vocabulary
     memory: MemorySet
@@ -86,11 +85,11 @@ class HeuristicAgent:
         key = hs.retrieval_key if hs.retrieval_key != "auto" else config.get("retrieval_key", "auto")
         self.key = resolve_key(key, name)
         self.members: list[_Member] = []
-        for path, (model, vocab, _meta) in zip(paths, loaded, strict=True):
+        for model, vocab, _ in loaded:
             memory, _ = MemorySet.from_bank(bank, vocab, filt, size=hs.memory_size, exact_limit=hs.exact_limit,
                                             mode=self.mode, key=self.key)
             net = NumpyHeuristic(model)
-            self.members.append(_Member(path, net, vocab, memory, _encode_memories(net, memory)))
+            self.members.append(_Member(net, vocab, memory, _encode_memories(net, memory)))
         # every member's memory set holds the same samples in the same (content) order: one retrieval serves all
         self.memory = self.members[0].memory
         if any(not np.array_equal(m.memory.ids, self.memory.ids) for m in self.members[1:]):
