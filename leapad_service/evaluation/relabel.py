@@ -22,7 +22,7 @@ from leapad_service.errors import LeapadError
 from leapad_service.evaluation.accumulate import town_of
 from leapad_service.evaluation.results import read_frames, read_run
 from leapad_service.memory.bank import MemoryBank
-from leapad_service.schemas import CaseResult, CaseStatus, MemorySampleIn, SampleSource, SceneDescription
+from leapad_service.schemas import CaseResult, CaseStatus, Frame, MemorySampleIn, SampleSource
 
 log = logging.getLogger(__name__)
 
@@ -47,43 +47,58 @@ class RelabelSummary:
         return 1.0 - self.disagreements / self.frames if self.frames else 1.0
 
 
-def relabel_key(result: CaseResult, frame: dict, teacher: str) -> str:
+def relabel_key(result: CaseResult, frame: Frame, teacher: str) -> str:
     """A relabelled sample's idempotency key: what the driver met (case contents, seed, sim time, driver and its
     model) and who labelled it, so relabelling the same run twice stores nothing twice."""
-    parts = [result.case_hash or result.case_id, str(result.seed), f"{frame['time']:.2f}", result.agent,
-             frame.get("model") or "", frame.get("prompt_id") or "", teacher]
+    parts = [result.case_hash or result.case_id, str(result.seed), f"{frame.time:.2f}", result.agent,
+             frame.model or "", frame.prompt_id or "", teacher]
     return "relabel:" + hashlib.sha256("\x1f".join(parts).encode()).hexdigest()[:40]
 
 
+@dataclass(frozen=True)
+class EpisodeLabels:
+    """The teacher's samples for one episode, and how its decisions compared with the driver's."""
+
+    samples: list[MemorySampleIn]
+    decided: int  #: frames with a described scene, each decided by the teacher
+    disagreements: int  #: of those, the frames where the teacher decided otherwise than the driver
+
+
 def relabel_episode(frames: list[dict], result: CaseResult, teacher: AnalyticAgent, *, town: str,
-                    run_id: str) -> tuple[list[MemorySampleIn], int]:
+                    run_id: str) -> EpisodeLabels:
     """The teacher's decision on every described scene of one episode, as memory samples (a frame whose caption
-    and teacher decision repeat the previous stored one is skipped), and how many frames it decided otherwise."""
+    and teacher decision repeat the previous stored one is skipped). A frame that is not a frame (a field
+    missing, a number that is not finite) is a :class:`RelabelError` naming it, and the episode stores nothing."""
     out: list[MemorySampleIn] = []
-    disagreements, last = 0, None
+    decided = disagreements = 0
+    last: tuple[str, str] | None = None
     where = str(Path(result.case).resolve())
-    for frame in frames:
-        if not frame.get("scene_data") or not frame.get("caption"):
-            continue
+    for number, raw in enumerate(frames, 1):
         try:
-            scene = SceneDescription.model_validate(frame["scene_data"])
+            frame = Frame.model_validate(raw)
+            if frame.scene_data is None or not frame.caption:
+                continue
+            scene = frame.scene_data
+            decision = teacher.decide_scene(scene)
+            decided += 1
+            disagreements += decision.action is not frame.action
+            key = (scene.caption, decision.action.value)
+            if key == last:
+                continue
+            last = key
+            out.append(MemorySampleIn(
+                source=SampleSource.RELABEL, town=town, case=where, case_id=result.case_id,
+                case_hash=result.case_hash, run_id=run_id, sim_time=frame.time, scene_text=scene.text, scene=scene,
+                caption=scene.caption, reasoning=decision.reasoning or decision.action.value,
+                decision=decision.action, model=decision.model or decision.backend, route_ds=result.ds,
+                dedup_key=relabel_key(result, frame, decision.backend or "analytic"),
+            ))
         except ValidationError as exc:
-            raise RelabelError(f"{result.case} at t={frame.get('time')}: the frame's scene is not a scene "
-                               f"description: {str(exc).splitlines()[0]}") from exc
-        decision = teacher.decide_scene(scene)
-        disagreements += decision.action.value != frame.get("action")
-        key = (scene.caption, decision.action.value)
-        if key == last:
-            continue
-        last = key
-        out.append(MemorySampleIn(
-            source=SampleSource.RELABEL, town=town, case=where, case_id=result.case_id, case_hash=result.case_hash,
-            run_id=run_id, sim_time=frame["time"], scene_text=scene.text, scene=scene, caption=scene.caption,
-            reasoning=decision.reasoning or decision.action.value, decision=decision.action,
-            model=decision.model or decision.backend, route_ds=result.ds,
-            dedup_key=relabel_key(result, frame, decision.backend or "analytic"),
-        ))
-    return out, disagreements
+            err = exc.errors()[0]
+            field = ".".join(str(p) for p in err["loc"]) or "the frame"
+            raise RelabelError(f"{result.case_id}, frame {number}: not a recorded frame ({field}: {err['msg']}); "
+                               f"nothing of this case was stored") from exc
+    return EpisodeLabels(out, decided, disagreements)
 
 
 def relabel_run(run_dir: str | Path, bank: MemoryBank, teacher: AnalyticAgent, *, run_id: str) -> RelabelSummary:
@@ -97,16 +112,19 @@ def relabel_run(run_dir: str | Path, bank: MemoryBank, teacher: AnalyticAgent, *
     for result in doc.cases:
         if result.status is not CaseStatus.SCORED:
             continue
-        recorded = read_frames(run_dir, result.case)
-        batch, differ = relabel_episode(recorded, result, teacher, town=town_of(result.case), run_id=run_id)
+        try:
+            recorded = read_frames(run_dir, result.case)
+        except ValueError as exc:  # a line that is not JSON
+            raise RelabelError(f"{result.case_id}: its frame log is not JSON lines: {exc}") from exc
+        labels = relabel_episode(recorded, result, teacher, town=town_of(result.case), run_id=run_id)
         before = bank.count()
-        bank.add(batch)
+        bank.add(labels.samples)
         bank.flush()
         cases += 1
-        frames += sum(1 for f in recorded if f.get("scene_data"))
-        samples += len(batch)
+        frames += labels.decided
+        samples += len(labels.samples)
         added += bank.count() - before
-        disagreements += differ
-        log.info("relabelled %s: %d frames, %d samples, %d decided otherwise", result.case_id, len(recorded),
-                 len(batch), differ)
+        disagreements += labels.disagreements
+        log.info("relabelled %s: %d frames, %d samples, %d decided otherwise", result.case_id, labels.decided,
+                 len(labels.samples), labels.disagreements)
     return RelabelSummary(cases=cases, frames=frames, samples=samples, added=added, disagreements=disagreements)

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from leapad_service.schemas import (
+    Conflict,
     CriticalObject,
     LaneRelation,
     Manoeuvre,
@@ -78,12 +79,16 @@ def object_features(obj: CriticalObject, ego_speed: float = 0.0) -> list[float]:
         obj.closing_speed / SPEED_SCALE, ttc / TTC_CAP, 1.0 if obj.ttc is not None else 0.0,
         *_one_hot(PATHS, obj.path), *_one_hot(RIGHTS_OF_WAY, c.right_of_way if c is not None else None),
         1.0 if c is not None else 0.0,
-        *(_conflict_features(c) if c is not None else [1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 0.0]),
+        *(_conflict_features(c) if c is not None else _NO_CONFLICT),
         min(decel, DECEL_CAP) / DECEL_CAP,
     ]
 
 
-def _conflict_features(c) -> list[float]:
+#: the conflict block of an object whose path does not meet the ego's: every distance far, no arrival time
+_NO_CONFLICT = (1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 0.0)
+
+
+def _conflict_features(c: Conflict) -> list[float]:
     """Where the conflict area lies along each path and when each party reaches it (missing time: capped)."""
     def dist(d: float) -> float:
         return max(min(d, DIST_SCALE), -DIST_SCALE) / DIST_SCALE

@@ -53,7 +53,7 @@ class SumoWorld:
     def __init__(self, settings: Settings) -> None:
         self.settings = settings
         self.ego = settings.ego_id
-        self._lanes: dict[str, tuple[float, float]] = {}
+        self._lanes: dict[str, tuple[float, float, str]] = {}  #: length, speed limit, bidi partner ('' if none)
         self.sensors = Sensors(settings)
         self._commanded: float | None = None
         self._prev_lane = ""
@@ -147,10 +147,11 @@ class SumoWorld:
         }
 
     # --- per-step reading ------------------------------------------------------------------------------------
-    def _lane(self, lane_id: str) -> tuple[float, float]:
+    def _lane(self, lane_id: str) -> tuple[float, float, str]:
         info = self._lanes.get(lane_id)
         if info is None:
-            info = (libsumo.lane.getLength(lane_id), libsumo.lane.getMaxSpeed(lane_id))
+            lane = libsumo.lane
+            info = (lane.getLength(lane_id), lane.getMaxSpeed(lane_id), lane.getBidiLane(lane_id))
             self._lanes[lane_id] = info
         return info
 
@@ -313,10 +314,9 @@ class SumoWorld:
         ego_length = v.getLength(self.ego)
         start = 0.0  # where each lane of the chain begins, in the target lane's coordinates
         for lane_ahead in chain:
-            length = self._lane(lane_ahead)[0]
+            length, _, bidi = self._lane(lane_ahead)
             if start - ego_pos > _ONCOMING_LOOKAHEAD_M:
                 break
-            bidi = lane.getBidiLane(lane_ahead)
             if bidi:
                 for other in lane.getLastStepVehicleIDs(bidi):
                     front = start + length - v.getLanePosition(other)  # its front, facing the ego

@@ -61,3 +61,23 @@ def test_a_folder_without_a_run_or_with_the_teachers_own_run_is_refused(tmp_path
         relabel_run(_run(tmp_path, agent="analytic"), bank, teacher, run_id="r")
     assert bank.count() == 0
     bank.close()
+
+
+@pytest.mark.parametrize("damage, message", [
+    # json.loads reads NaN; in the scene it would reach the bank
+    (lambda line: line.replace('"ego":{"speed":6.0', '"ego":{"speed":NaN', 1), "finite"),
+    (lambda line: line.replace('"time":', '"tyme":', 1), "time"),
+    (lambda line: "{not json\n", "not JSON"),
+])
+def test_a_damaged_frame_log_is_refused_naming_the_case_and_stores_nothing_of_it(tmp_path, damage, message):
+    run = _run(tmp_path)
+    log = next((run / "frames").glob("*.jsonl"))
+    lines = log.read_text().split("\n")
+    lines[2] = damage(lines[2])  # the third frame: the two before it are fine
+    log.write_text("\n".join(lines))
+    bank = MemoryBank(MemorySettings(url=f"sqlite:///{tmp_path / 'bank.db'}"), WordLlamaEncoder())
+    with pytest.raises(RelabelError, match=message) as caught:
+        relabel_run(run, bank, AnalyticAgent(Settings()), run_id="r")
+    assert "town/00" in str(caught.value)
+    assert bank.count() == 0
+    bank.close()
