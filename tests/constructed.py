@@ -112,3 +112,33 @@ def signalized(workdir: Path) -> Path:
     """A normal fixed-time signal at B (the expert must wait for green)."""
     netconvert(workdir, "traffic_light")
     return write_case(workdir)
+
+
+TWO_WAY_EDGES = """<edges>
+ <edge id="AB" from="A" to="B" numLanes="2" speed="13.89" spreadType="center" bidi="BA"/>
+ <edge id="BA" from="B" to="A" numLanes="2" speed="13.89" spreadType="center" bidi="AB"/>
+</edges>"""
+
+
+def two_way_road(workdir: Path, oncoming_pos: float | None, oncoming_speed: float = 0.0) -> Path:
+    """A 300 m road of two lanes that both directions share (SUMO bidi edges: AB_1 is BA_0). The ego departs
+    in AB_0 at 50 m, 5 m/s; an oncoming car departs in BA_0 at ``oncoming_pos`` (its own lane's coordinates)
+    with ``oncoming_speed``, standing there for the episode if that is 0."""
+    workdir.mkdir(parents=True, exist_ok=True)
+    (workdir / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" x="300" y="0"/></nodes>')
+    (workdir / "e.edg.xml").write_text(TWO_WAY_EDGES)
+    cmd = [str(Path(sumo_binary()).with_name("netconvert")), "-n", "n.nod.xml", "-e", "e.edg.xml",
+           "-o", "net.net.xml", "--no-turnarounds"]
+    subprocess.run(cmd, cwd=workdir, check=True, capture_output=True)
+    ego = ('<vehicle id="ego" depart="0" departPos="50" departSpeed="5" departLane="0">'
+           '<route edges="AB"/></vehicle>')
+    oncoming = ""
+    if oncoming_pos is not None:
+        stop = "" if oncoming_speed else f'<stop lane="BA_0" endPos="{oncoming_pos + 5}" duration="1000"/>'
+        oncoming = (f'<vehicle id="oncoming" depart="0" departPos="{oncoming_pos}" departSpeed="{oncoming_speed}" '
+                    f'departLane="0"><route edges="BA"/>{stop}</vehicle>')
+    (workdir / "r.rou.xml").write_text(f"<routes>\n {ego}\n {oncoming}\n</routes>\n")
+    cfg = workdir / "case.sumocfg"
+    cfg.write_text('<configuration><input><net-file value="net.net.xml"/><route-files value="r.rou.xml"/>'
+                   "</input></configuration>\n")
+    return cfg
