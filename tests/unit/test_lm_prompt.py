@@ -81,3 +81,28 @@ def test_lean_forward_matches_the_hugging_face_model(arch):
     torch.testing.assert_close(first, ref[24], atol=1e-4, rtol=1e-4)
     torch.testing.assert_close(last, ref[-1], atol=1e-4, rtol=1e-4)
     torch.testing.assert_close(step, ref_step, atol=1e-4, rtol=1e-4)
+
+
+def test_the_lean_cache_grows_and_crops_without_changing_the_logits():
+    from transformers import LlamaConfig, LlamaForCausalLM
+
+    from leapad_service.learning.lm.fastllama import KVCache
+
+    torch.manual_seed(1)
+    model = LlamaForCausalLM(LlamaConfig(vocab_size=61, hidden_size=32, intermediate_size=64, num_hidden_layers=2,
+                                         num_attention_heads=4, num_key_value_heads=2, max_position_embeddings=128))
+    model.eval()
+    ids = torch.randint(0, 61, (1, 30))
+    with torch.inference_mode():
+        ref = model(input_ids=ids).logits[0]
+        fast = FastLlama(model)
+        cache = KVCache(2, 2, 8, torch.float32, room=4)  # room for 4 positions: every prompt below outgrows it
+        _, cache = fast.forward(ids[0, :10].tolist(), cache)
+        grown, cache = fast.forward(ids[0, 10:30].tolist(), cache)
+        assert cache.k.shape[2] >= 30 and cache.length == 30
+        # the next prompt shares the first 12 tokens: keep them, feed the rest
+        again, cache = fast.forward(ids[0, 12:30].tolist(), cache.crop(12))
+        with pytest.raises(ValueError, match="context"):
+            fast.forward([1] * 99, cache)
+    torch.testing.assert_close(grown, ref[-1], atol=1e-4, rtol=1e-4)
+    torch.testing.assert_close(again, ref[-1], atol=1e-4, rtol=1e-4)

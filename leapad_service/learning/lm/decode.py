@@ -57,12 +57,15 @@ class GreedyDecoder:
         self._ids: list[int] = []
         self._cache = None
         self._actions = action_tokens(tokenizer)
+        self._raw = getattr(tokenizer, "backend_tokenizer", None)
+        self._decoded: tuple[int, str] = (0, "")
 
     def __call__(self, messages: list[dict]) -> Generation:
         """Greedy reply to a chat prompt."""
         import torch
 
         ids = prompt_ids(self.tokenizer, messages)
+        self._decoded = (0, "")
         with torch.inference_mode():
             if self.fast is not None:
                 new, reused, stopped = self._run_fast(ids)
@@ -73,10 +76,18 @@ class GreedyDecoder:
         return Generation(self.tokenizer.decode(new, skip_special_tokens=True).strip(), len(ids), reused, len(new),
                           stopped)
 
+    def _text(self, new: list[int]) -> str:
+        """The reply so far, for the stop checks: the tokenizer's own decoder where it has one (the
+        wrapper's per-call conversions cost more than the model's step), each length decoded once."""
+        if len(new) != self._decoded[0]:
+            text = self._raw.decode(new, skip_special_tokens=True) if self._raw is not None \
+                else self.tokenizer.decode(new, skip_special_tokens=True)
+            self._decoded = (len(new), text)
+        return self._decoded[1]
+
     def _step_done(self, new: list[int], logits) -> str | None:
         """Append the next token(s) chosen from ``logits``; the reason to stop, if any."""
-        text = self.tokenizer.decode(new, skip_special_tokens=True)
-        if self._actions is not None and _SLOT.search(text):
+        if self._actions is not None and _SLOT.search(self._text(new)):
             first = max(self._actions, key=lambda t: float(logits[t]))
             new.extend(self._actions[first])
             return "decision"
@@ -84,7 +95,7 @@ class GreedyDecoder:
         if token == self.tokenizer.eos_token_id:
             return "eos"
         new.append(token)
-        return "decision" if decision_complete(self.tokenizer.decode(new, skip_special_tokens=True)) else None
+        return "decision" if decision_complete(self._text(new)) else None
 
     def _run_fast(self, ids: list[int]) -> tuple[list[int], int, str]:
         # keep the previous prompt's longest common prefix (at least one prompt token must be fed)
@@ -93,7 +104,7 @@ class GreedyDecoder:
             if a != b:
                 break
             n += 1
-        cache = fastllama.crop(self._cache, n) if n else None
+        cache = self._cache.crop(n) if self._cache is not None else None
         logits, cache = self.fast.forward(ids[n:], cache)
         self._ids, self._cache = ids, cache
         new: list[int] = []

@@ -4,8 +4,8 @@ the CPU.
 A decision is a batch of one and a few dozen new tokens: the framework's per-module dispatch then costs more
 than the arithmetic. The trained weights are read from the Hugging Face model and the same computation
 (RMSNorm, rotary positions, grouped-query attention with a KV cache, SwiGLU) is written out with plain
-tensor ops; the tests check the logits match the Hugging Face model's. The cache is a list of per-layer
-tensors, so keeping the longest prompt prefix shared with the previous decision is a slice.
+tensor ops; the tests check the logits match the Hugging Face model's. The cache is preallocated for the
+whole context, so keeping the longest prompt prefix shared with the previous decision is setting a length.
 """
 
 from __future__ import annotations
@@ -33,6 +33,34 @@ def _theta(cfg) -> float:
     return float(params.get("rope_theta", getattr(cfg, "rope_theta", 10000.0)))
 
 
+class KVCache:
+    """Keys and values of every layer in buffers with room to spare, so a decoding step writes one position in
+    place instead of concatenating; keeping a prefix is setting :attr:`length`. The room doubles when a
+    prompt needs more (sizing it for a large model's whole context up front would take gigabytes)."""
+
+    def __init__(self, layers: int, n_kv: int, head_dim: int, dtype: torch.dtype, room: int = 1024) -> None:
+        self.k = torch.zeros(layers, n_kv, room, head_dim, dtype=dtype)
+        self.v = torch.zeros_like(self.k)
+        self.length = 0
+
+    def reserve(self, positions: int) -> None:
+        """Make room for ``positions`` positions, keeping what is cached."""
+        room = self.k.shape[2]
+        if positions <= room:
+            return
+        room = max(positions, 2 * room)
+        for name in ("k", "v"):
+            old = getattr(self, name)
+            grown = old.new_zeros(old.shape[0], old.shape[1], room, old.shape[3])
+            grown[:, :, :self.length] = old[:, :, :self.length]
+            setattr(self, name, grown)
+
+    def crop(self, n: int) -> KVCache:
+        """Keep the first ``n`` positions (the buffers are reused)."""
+        self.length = min(n, self.length)
+        return self
+
+
 class FastLlama:
     """Inference-only copy of a Llama-family causal LM's weights, with the forward pass written out."""
 
@@ -43,69 +71,77 @@ class FastLlama:
         self.n_kv = getattr(cfg, "num_key_value_heads", None) or self.n_heads
         self.head_dim = getattr(cfg, "head_dim", None) or cfg.hidden_size // self.n_heads
         self.eps = cfg.rms_norm_eps
+        self.positions = cfg.max_position_embeddings
         self.embed = base.embed_tokens.weight.detach()
         self.norm = base.norm.weight.detach()
         self.lm_head = model.lm_head.weight.detach()
+        self.dtype = self.embed.dtype
+        self.hidden = self.embed.shape[1]
+        q_size, kv_size = self.n_heads * self.head_dim, self.n_kv * self.head_dim
+        self.split = (q_size, kv_size, kv_size)  # the fused projection's parts (its bias is built from them)
         self.layers = []
+        # one matrix product each for q, k, v and for gate, up: a step's cost is the number of calls
         for layer in base.layers:
             att, mlp = layer.self_attn, layer.mlp
-            self.layers.append({
-                "in_norm": layer.input_layernorm.weight.detach(), "post_norm": layer.post_attention_layernorm.weight.detach(),
-                "q": (att.q_proj.weight.detach(), _bias(att.q_proj)), "k": (att.k_proj.weight.detach(), _bias(att.k_proj)),
-                "v": (att.v_proj.weight.detach(), _bias(att.v_proj)), "o": (att.o_proj.weight.detach(), _bias(att.o_proj)),
-                "gate": mlp.gate_proj.weight.detach(), "up": mlp.up_proj.weight.detach(), "down": mlp.down_proj.weight.detach(),
-            })
-        self.inv_freq = 1.0 / (_theta(cfg) ** (torch.arange(0, self.head_dim, 2, dtype=torch.float32) / self.head_dim))
-        self.dtype = self.embed.dtype
+            biases = [_bias(att.q_proj), _bias(att.k_proj), _bias(att.v_proj)]
+            qkv_bias = None if all(b is None for b in biases) else torch.cat([
+                b if b is not None else torch.zeros(n, dtype=self.dtype) for b, n in zip(biases, self.split)])
+            self.layers.append((
+                layer.input_layernorm.weight.detach(), layer.post_attention_layernorm.weight.detach(),
+                torch.cat([att.q_proj.weight, att.k_proj.weight, att.v_proj.weight]).detach(), qkv_bias,
+                att.o_proj.weight.detach(), _bias(att.o_proj),
+                torch.cat([mlp.gate_proj.weight, mlp.up_proj.weight]).detach(), mlp.down_proj.weight.detach(),
+            ))
+        inv_freq = 1.0 / (_theta(cfg) ** (torch.arange(0, self.head_dim, 2, dtype=torch.float32) / self.head_dim))
+        freqs = torch.outer(torch.arange(self.positions, dtype=torch.float32), inv_freq)
+        emb = torch.cat((freqs, freqs), dim=-1)
+        self.cos, self.sin = emb.cos().to(self.dtype), emb.sin().to(self.dtype)
+
+    def new_cache(self) -> KVCache:
+        """An empty cache."""
+        return KVCache(len(self.layers), self.n_kv, self.head_dim, self.dtype, room=min(1024, self.positions))
 
     def _rms(self, x: torch.Tensor, w: torch.Tensor) -> torch.Tensor:
-        var = x.float().pow(2).mean(-1, keepdim=True)
-        return (x.float() * torch.rsqrt(var + self.eps)).to(self.dtype) * w
+        if self.dtype == torch.float32:
+            return F.rms_norm(x, (self.hidden,), w, self.eps)
+        # half precision: normalise in float32 and scale after rounding back, as the Hugging Face model does
+        return F.rms_norm(x.float(), (self.hidden,), eps=self.eps).to(self.dtype) * w
 
     def _rope(self, x: torch.Tensor, cos: torch.Tensor, sin: torch.Tensor) -> torch.Tensor:
         half = x.shape[-1] // 2
         rotated = torch.cat((-x[..., half:], x[..., :half]), dim=-1)
-        return x * cos + rotated * sin
+        return torch.addcmul(x * cos, rotated, sin)
 
-    def forward(self, ids: list[int], cache: list[tuple[torch.Tensor, torch.Tensor]] | None
-                ) -> tuple[torch.Tensor, list[tuple[torch.Tensor, torch.Tensor]]]:
-        """Logits of the last position after feeding ``ids`` on top of ``cache``; returns the grown cache."""
-        past = cache[0][0].shape[1] if cache else 0
-        t = len(ids)
+    def forward(self, ids: list[int], cache: KVCache | None) -> tuple[torch.Tensor, KVCache]:
+        """Logits of the last position after feeding ``ids`` on top of ``cache`` (grown in place, a new one
+        when None); returns the cache."""
+        cache = cache if cache is not None else self.new_cache()
+        past, t = cache.length, len(ids)
+        end = past + t
+        if end > self.positions:
+            raise ValueError(f"{end} positions exceed the model's context of {self.positions}")
+        cache.reserve(end)
         x = self.embed[torch.tensor(ids)]
-        pos = torch.arange(past, past + t, dtype=torch.float32)
-        freqs = torch.outer(pos, self.inv_freq)
-        emb = torch.cat((freqs, freqs), dim=-1)
-        cos, sin = emb.cos().to(self.dtype), emb.sin().to(self.dtype)
-        mask = None
-        if t > 1:
-            mask = torch.ones(t, past + t, dtype=torch.bool).tril(diagonal=past)
-        new_cache = []
-        for i, w in enumerate(self.layers):
-            h = self._rms(x, w["in_norm"])
-            q = F.linear(h, *w["q"]).view(t, self.n_heads, self.head_dim).transpose(0, 1)
-            k = F.linear(h, *w["k"]).view(t, self.n_kv, self.head_dim).transpose(0, 1)
-            v = F.linear(h, *w["v"]).view(t, self.n_kv, self.head_dim).transpose(0, 1)
-            q, k = self._rope(q, cos, sin), self._rope(k, cos, sin)
-            if cache:
-                k = torch.cat((cache[i][0], k), dim=1)
-                v = torch.cat((cache[i][1], v), dim=1)
-            new_cache.append((k, v))
-            rep = self.n_heads // self.n_kv
-            kk = k.repeat_interleave(rep, dim=0) if rep > 1 else k
-            vv = v.repeat_interleave(rep, dim=0) if rep > 1 else v
-            a = F.scaled_dot_product_attention(q.unsqueeze(0), kk.unsqueeze(0), vv.unsqueeze(0),
-                                               attn_mask=mask)[0]
-            x = x + F.linear(a.transpose(0, 1).reshape(t, -1), *w["o"])
-            h = self._rms(x, w["post_norm"])
-            x = x + F.linear(F.silu(F.linear(h, w["gate"])) * F.linear(h, w["up"]), w["down"])
-        return F.linear(self._rms(x[-1:], self.norm), self.lm_head)[0], new_cache
+        cos, sin = self.cos[past:end], self.sin[past:end]
+        mask = torch.ones(t, end, dtype=torch.bool).tril(diagonal=past) if t > 1 else None
+        rep = self.n_heads // self.n_kv
+        for i, (in_norm, post_norm, qkv_w, qkv_b, o_w, o_b, gate_up, down) in enumerate(self.layers):
+            qkv = F.linear(self._rms(x, in_norm), qkv_w, qkv_b).view(t, self.n_heads + 2 * self.n_kv, self.head_dim)
+            # one rotation for the query and key heads together
+            qk = self._rope(qkv[:, :self.n_heads + self.n_kv].transpose(0, 1), cos, sin)
+            q = qk[:self.n_heads]
+            cache.k[i, :, past:end] = qk[self.n_heads:]
+            cache.v[i, :, past:end] = qkv[:, self.n_heads + self.n_kv:].transpose(0, 1)
+            k, v = cache.k[i, :, :end], cache.v[i, :, :end]
+            if rep > 1:
+                k, v = k.repeat_interleave(rep, dim=0), v.repeat_interleave(rep, dim=0)
+            a = F.scaled_dot_product_attention(q.unsqueeze(0), k.unsqueeze(0), v.unsqueeze(0), attn_mask=mask)[0]
+            x = x + F.linear(a.transpose(0, 1).reshape(t, -1), o_w, o_b)
+            gate, up = F.linear(self._rms(x, post_norm), gate_up).chunk(2, dim=-1)
+            x = x + F.linear(F.silu(gate) * up, down)
+        cache.length = end
+        return F.linear(self._rms(x[-1:], self.norm), self.lm_head)[0], cache
 
 
 def _bias(linear) -> torch.Tensor | None:
     return None if linear.bias is None else linear.bias.detach()
-
-
-def crop(cache: list[tuple[torch.Tensor, torch.Tensor]], n: int) -> list[tuple[torch.Tensor, torch.Tensor]]:
-    """The cache of the first ``n`` positions."""
-    return [(k[:, :n], v[:, :n]) for k, v in cache]
