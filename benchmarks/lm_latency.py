@@ -19,8 +19,6 @@ import numpy as np
 
 
 def main() -> None:
-    import torch
-
     from leapad_service.config import MemorySettings
     from leapad_service.learning.lm.runtime import LMRunner
     from leapad_service.learning.lm.shots import ShotIndex
@@ -32,8 +30,7 @@ def main() -> None:
     parser.add_argument("--decisions", type=int, default=20)
     parser.add_argument("--shots", type=int, default=3)
     args = parser.parse_args()
-    torch.set_num_threads(1)
-    runner = LMRunner(args.model, "cpu")
+    runner = LMRunner(args.model, "cpu", threads=1)
     bank = MemoryBank(MemorySettings(url=args.memory))
     index = ShotIndex.from_bank(bank, key=runner.meta.get("retrieval_key", "caption"))
     lat, cpu, gens, failed = [], [], [], 0

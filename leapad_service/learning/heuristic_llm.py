@@ -32,7 +32,7 @@ class LanguageModelHeuristicAgent:
         if not hs.model or not Path(hs.model).is_dir():
             raise CheckpointError("the heuristic-lm agent needs --model FOLDER (a Hugging Face model folder, "
                                   "e.g. from `leapad train-lm`)")
-        self.runner = LMRunner(hs.model, hs.lm_device)
+        self.runner = LMRunner(hs.model, hs.lm_device, threads=hs.lm_threads)
         bank = MemoryBank(settings.memory)
         encoder, dim = bank.bank_encoder()
         trained = self.runner.meta.get("bank", {})

@@ -44,11 +44,17 @@ class LMRunner:
     """A fine-tuned causal LM folder ready to answer few-shot prompts."""
 
     def __init__(self, path: str | Path, device: str = "auto", max_new_tokens: int | None = None,
-                 context: int | None = None) -> None:
+                 context: int | None = None, threads: int = 0) -> None:
         self.path = Path(path)
         meta_path = self.path / META_FILE
         self.meta = json.loads(meta_path.read_text()) if meta_path.is_file() else {}
         self.device = pick_device(device)
+        if threads and self.device == "cpu":
+            import torch
+
+            # process-wide: a decision is a chain of small ops, and intra-op threads of parallel worker
+            # processes would spin against each other on the same cores
+            torch.set_num_threads(threads)
         self.tokenizer, self.model = load(self.path, self.device, bf16=self.device == "cuda")
         self.context = context or context_length(self.model, self.tokenizer)
         #: the reply budget: derived from the training replies by `train-lm`, else a generous default
