@@ -184,7 +184,7 @@ class HeuristicSettings(BaseModel):
         "auto", description="what memories are retrieved by: the caption F_c, the scene text D, or auto (D for the "
                             "learned scene encoder, F_c otherwise)")
     lm_device: str = Field("auto", description="heuristic-lm: auto (a GPU where there is one) | cpu | cuda")
-    lm_threads: int = Field(1, ge=0, description="heuristic-lm on the CPU: torch threads per process (0: torch's "
+    lm_threads: int = Field(1, ge=0, le=256, description="heuristic-lm on the CPU: torch threads per process (0: torch's "
                                                  "default, one per core). 1 suits a small model with an episode "
                                                  "per worker process: more threads per worker only contend")
 

@@ -106,3 +106,22 @@ def test_the_lean_cache_grows_and_crops_without_changing_the_logits():
             fast.forward([1] * 99, cache)
     torch.testing.assert_close(grown, ref[-1], atol=1e-4, rtol=1e-4)
     torch.testing.assert_close(again, ref[-1], atol=1e-4, rtol=1e-4)
+
+
+def test_a_claimed_huge_context_allocates_only_what_prompts_use():
+    from transformers import LlamaConfig, LlamaForCausalLM
+
+    torch.manual_seed(2)
+    # a model folder's config is a file like any other: its context length must not decide the allocation
+    model = LlamaForCausalLM(LlamaConfig(vocab_size=61, hidden_size=32, intermediate_size=64, num_hidden_layers=1,
+                                         num_attention_heads=4, num_key_value_heads=4,
+                                         max_position_embeddings=10**9))
+    model.eval()
+    fast = FastLlama(model)
+    assert fast.cos.shape[0] == 1024 and fast.new_cache().k.shape[2] == 1024
+    ids = torch.randint(0, 61, (1, 1100))  # past the first tables and cache: both grow
+    with torch.inference_mode():
+        ref = model(input_ids=ids).logits[0, -1]
+        last, cache = fast.forward(ids[0].tolist(), None)
+    assert 1100 <= fast.cos.shape[0] <= 2048 and cache.k.shape[2] >= 1100
+    torch.testing.assert_close(last, ref, atol=1e-4, rtol=1e-4)

@@ -4,8 +4,8 @@ the CPU.
 A decision is a batch of one and a few dozen new tokens: the framework's per-module dispatch then costs more
 than the arithmetic. The trained weights are read from the Hugging Face model and the same computation
 (RMSNorm, rotary positions, grouped-query attention with a KV cache, SwiGLU) is written out with plain
-tensor ops; the tests check the logits match the Hugging Face model's. The cache is preallocated for the
-whole context, so keeping the longest prompt prefix shared with the previous decision is setting a length.
+tensor ops; the tests check the logits match the Hugging Face model's. The cache is preallocated with room
+that grows, so keeping the longest prompt prefix shared with the previous decision is setting a length.
 """
 
 from __future__ import annotations
@@ -92,8 +92,17 @@ class FastLlama:
                 att.o_proj.weight.detach(), _bias(att.o_proj),
                 torch.cat([mlp.gate_proj.weight, mlp.up_proj.weight]).detach(), mlp.down_proj.weight.detach(),
             ))
-        inv_freq = 1.0 / (_theta(cfg) ** (torch.arange(0, self.head_dim, 2, dtype=torch.float32) / self.head_dim))
-        freqs = torch.outer(torch.arange(self.positions, dtype=torch.float32), inv_freq)
+        self.inv_freq = 1.0 / (_theta(cfg) ** (torch.arange(0, self.head_dim, 2, dtype=torch.float32) / self.head_dim))
+        self.cos = self.sin = torch.empty(0, self.head_dim, dtype=self.dtype)
+        self._rotary(min(1024, self.positions))
+
+    def _rotary(self, positions: int) -> None:
+        """Make the rotary tables cover ``positions`` (they grow like the cache: a config's context length
+        alone never decides what is allocated)."""
+        if positions <= self.cos.shape[0]:
+            return
+        positions = min(self.positions, max(positions, 2 * self.cos.shape[0]))
+        freqs = torch.outer(torch.arange(positions, dtype=torch.float32), self.inv_freq)
         emb = torch.cat((freqs, freqs), dim=-1)
         self.cos, self.sin = emb.cos().to(self.dtype), emb.sin().to(self.dtype)
 
@@ -121,6 +130,7 @@ class FastLlama:
         if end > self.positions:
             raise ValueError(f"{end} positions exceed the model's context of {self.positions}")
         cache.reserve(end)
+        self._rotary(end)
         x = self.embed[torch.tensor(ids)]
         cos, sin = self.cos[past:end], self.sin[past:end]
         mask = torch.ones(t, end, dtype=torch.bool).tril(diagonal=past) if t > 1 else None
