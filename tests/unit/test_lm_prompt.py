@@ -125,3 +125,14 @@ def test_a_claimed_huge_context_allocates_only_what_prompts_use():
         last, cache = fast.forward(ids[0].tolist(), None)
     assert 1100 <= fast.cos.shape[0] <= 2048 and cache.k.shape[2] >= 1100
     torch.testing.assert_close(last, ref, atol=1e-4, rtol=1e-4)
+
+
+@pytest.mark.parametrize("threads", [-1, 10**6])
+def test_the_lm_thread_setting_is_bounded(threads):
+    from pydantic import ValidationError
+
+    from leapad_service.config import HeuristicSettings
+
+    with pytest.raises(ValidationError, match="lm_threads"):
+        HeuristicSettings(lm_threads=threads)
+    assert HeuristicSettings().lm_threads == 1
