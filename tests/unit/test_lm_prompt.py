@@ -76,8 +76,11 @@ def test_lean_forward_matches_the_hugging_face_model(arch):
         fast = FastLlama(model)
         first, cache = fast.forward(ids[0, :25].tolist(), None)
         last, cache = fast.forward(ids[0, 25:].tolist(), cache)
-        step, _ = fast.forward([5], cache)
+        step, cache = fast.forward([5], cache)
         ref_step = model(input_ids=torch.cat([ids, torch.tensor([[5]])], 1)).logits[0, -1]
+        # a drafted pass: one row of logits per fed token
+        rows, _ = fast.forward(ids[0, 30:].tolist(), cache.crop(30), every=True)
+    torch.testing.assert_close(rows, ref[30:], atol=1e-4, rtol=1e-4)
     torch.testing.assert_close(first, ref[24], atol=1e-4, rtol=1e-4)
     torch.testing.assert_close(last, ref[-1], atol=1e-4, rtol=1e-4)
     torch.testing.assert_close(step, ref_step, atol=1e-4, rtol=1e-4)

@@ -22,13 +22,19 @@ def base(tmp_path_factory):
     return bank, root
 
 
-def test_tiny_lm_learns_the_format_and_stays_below_the_fallback_bound(base):
+@pytest.fixture(scope="module")
+def sft(base):
     bank, root = base
     # 6 epochs: after 3 the reply format is not learned yet (last loss ~0.54) and whether the unconditional reply
     # it writes happens to parse is luck of the seed (0-shot failures 0.96/0/0, 3-shot 0/0/0.33 for seeds 0-2);
     # after 6 (loss ~0.1) none fails for seeds 0-2
-    meta = train_lm(bank, root / "base", root / "sft", LMTrainConfig(epochs=6, lr=3e-3, batch_size=4,
+    return train_lm(bank, root / "base", root / "sft", LMTrainConfig(epochs=6, lr=3e-3, batch_size=4,
                                                                       val_fraction=0.25, val_decisions=24))
+
+
+def test_tiny_lm_learns_the_format_and_stays_below_the_fallback_bound(base, sft):
+    bank, root = base
+    meta = sft
     t = meta["training"]
     assert t["lora"] is False and t["device"] == "cpu" and t["last_loss"] < t["first_loss"] * 0.05  # format learned
     assert meta["max_new_tokens"] >= t["reply_tokens_max"]  # the reply budget comes from the training replies
@@ -38,6 +44,27 @@ def test_tiny_lm_learns_the_format_and_stays_below_the_fallback_bound(base):
     assert runner.system_prompt == meta["system_prompt"] and "Key object" in runner.system_prompt
     answer = runner.answer(next(iter(bank.iter_samples())).scene_text, [])
     assert answer.generation.stopped in ("decision", "eos") and answer.generation.new_tokens <= runner.max_new_tokens
+
+
+def test_drafted_decoding_writes_the_greedy_replies_in_fewer_passes(base, sft):
+    from leapad_service.learning.lm.shots import ShotIndex
+
+    bank, root = base
+    index = ShotIndex.from_bank(bank)
+    plain, drafted = LMRunner(root / "sft", "cpu"), LMRunner(root / "sft", "cpu")
+    plain.decoder.draft_tokens = 0
+    passes = {"plain": 0, "drafted": 0}
+    for i in range(0, len(index), 9):
+        for k in (0, 2):
+            hits = index.neighbours(index.vectors[i], k, exclude_case=index.cases[i]) if k else []
+            a = plain.answer(index.samples[i].scene_text, index.shots(hits))
+            b = drafted.answer(index.samples[i].scene_text, index.shots(hits))
+            assert b.reply == a.reply and b.generation.stopped == a.generation.stopped
+            assert b.generation.new_tokens == a.generation.new_tokens
+            passes["plain"] += a.generation.forward_passes
+            passes["drafted"] += b.generation.forward_passes
+    # the replies repeat the format and each other: most drafted tokens are kept
+    assert passes["drafted"] < passes["plain"] / 2
 
 
 def test_lora_on_the_cpu_merges_into_a_plain_model_and_is_seeded(base):

@@ -2,6 +2,11 @@
 system prompt always, the shots too when the same memories come back), and a stop as soon as the decision
 is written or the reply's token budget is spent.
 
+On the CPU the decoding is speculative: tokens drafted from what the model has seen (the prompt, its recent
+replies, the reply so far; :mod:`.lookup`) are checked in one forward pass, and the prefix the model agrees
+with is kept. A small model's step costs the framework's per-operation overhead more than arithmetic, so
+checking eight tokens costs about two steps, and the reply is still the greedy one.
+
 Once the reply reaches its ``## Decision`` line, the next word is chosen among the four meta-actions only (the
 one whose first token the model scores highest, then its remaining tokens): the model still decides, but a
 small model that has learned the format cannot spend the slot on a stray heading. A reply that never reaches
@@ -13,11 +18,15 @@ import re
 from dataclasses import dataclass
 
 from leapad_service.learning.lm import fastllama
+from leapad_service.learning.lm.lookup import NgramLookup
 from leapad_service.learning.lm.prompt import prompt_ids
 
 _DECISION = re.compile(r"##\s*Decision\s*\n\s*(?P<word>[A-Za-z]+)(?P<end>\s)?")
 _SLOT = re.compile(r"##\s*Decision\s*\n\s*$")
 _ACTIONS = {"AC", "DC", "IDLE", "STOP"}
+#: how many tokens a draft may propose, and how many recent replies it may copy from
+DRAFT_TOKENS = 8
+RECENT_REPLIES = 2
 
 
 def action_tokens(tokenizer) -> dict[int, list[int]] | None:
@@ -44,14 +53,17 @@ class Generation:
     reused_tokens: int  #: prompt tokens whose keys and values came from the previous decision
     new_tokens: int
     stopped: str  #: "decision", "eos" or "budget"
+    forward_passes: int = 0  #: model calls after the prompt's (fewer than new tokens where drafts were kept)
 
 
 class GreedyDecoder:
     """Greedy decoding over a causal LM: the lean Llama-family forward on the CPU, the model's own elsewhere."""
 
-    def __init__(self, model, tokenizer, max_new_tokens: int) -> None:
+    def __init__(self, model, tokenizer, max_new_tokens: int, draft_tokens: int = DRAFT_TOKENS) -> None:
         self.model, self.tokenizer = model, tokenizer
         self.max_new_tokens = max_new_tokens
+        self.draft_tokens = draft_tokens
+        self._recent: list[list[int]] = []
         self.device = next(model.parameters()).device
         self.fast = fastllama.FastLlama(model) if self.device.type == "cpu" and fastllama.supports(model) else None
         self._ids: list[int] = []
@@ -68,13 +80,12 @@ class GreedyDecoder:
         self._decoded = (0, "")
         with torch.inference_mode():
             if self.fast is not None:
-                new, reused, stopped = self._run_fast(ids)
+                new, reused, stopped, passes = self._run_fast(ids)
             else:
-                new, reused, stopped = self._run_hf(ids), 0, None
-        if isinstance(new, tuple):
-            new, stopped = new
+                (new, stopped), reused = self._run_hf(ids), 0
+                passes = max(len(new) - 1, 0)
         return Generation(self.tokenizer.decode(new, skip_special_tokens=True).strip(), len(ids), reused, len(new),
-                          stopped)
+                          stopped, passes)
 
     def _text(self, new: list[int]) -> str:
         """The reply so far, for the stop checks: the tokenizer's own decoder where it has one (the
@@ -97,7 +108,7 @@ class GreedyDecoder:
         new.append(token)
         return "decision" if decision_complete(self._text(new)) else None
 
-    def _run_fast(self, ids: list[int]) -> tuple[list[int], int, str]:
+    def _run_fast(self, ids: list[int]) -> tuple[list[int], int, str, int]:
         # keep the previous prompt's longest common prefix (at least one prompt token must be fed)
         n = 0
         for a, b in zip(self._ids, ids[:-1]):
@@ -108,14 +119,37 @@ class GreedyDecoder:
         logits, cache = self.fast.forward(ids[n:], cache)
         self._ids, self._cache = ids, cache
         new: list[int] = []
-        for _ in range(self.max_new_tokens):
-            stopped = self._step_done(new, logits)
-            if stopped:
-                return new, n, stopped
-            logits, cache = self.fast.forward([new[-1]], cache)
-        return new, n, "budget"
+        stopped, passes = self._step_done(new, logits), 0
+        if stopped:
+            return new, n, stopped, passes
+        lookup = NgramLookup()
+        for tokens in (ids, *self._recent, new):
+            lookup.extend(tokens)
+        try:
+            while len(new) < self.max_new_tokens:
+                # the last chosen token is not in the cache yet: feed it with a draft of what may follow it
+                draft = lookup.draft(min(self.draft_tokens, self.max_new_tokens - len(new) - 1))
+                rows, cache = self.fast.forward([new[-1], *draft], cache, every=True)
+                passes += 1
+                for i, row in enumerate(rows):
+                    before = len(new)
+                    stopped = self._step_done(new, row)
+                    lookup.extend(new[before:])
+                    if stopped:
+                        return new, n, stopped, passes
+                    if len(new) >= self.max_new_tokens:
+                        break
+                    if i < len(draft) and new[before:] != [draft[i]]:
+                        # the model chose otherwise: what the draft put in the cache after this point goes
+                        cache.crop(cache.length - (len(draft) - i))
+                        break
+            return new, n, "budget", passes
+        finally:
+            self._recent = [new, *self._recent][:RECENT_REPLIES]
 
     def _run_hf(self, ids: list[int]) -> tuple[list[int], str]:
+        """Plain greedy steps through the model's own forward (accelerators, architectures the lean forward
+        does not reproduce)."""
         import torch
 
         past, x = None, torch.tensor([ids], device=self.device)

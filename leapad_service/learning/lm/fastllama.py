@@ -121,9 +121,9 @@ class FastLlama:
         rotated = torch.cat((-x[..., half:], x[..., :half]), dim=-1)
         return torch.addcmul(x * cos, rotated, sin)
 
-    def forward(self, ids: list[int], cache: KVCache | None) -> tuple[torch.Tensor, KVCache]:
+    def forward(self, ids: list[int], cache: KVCache | None, every: bool = False) -> tuple[torch.Tensor, KVCache]:
         """Logits of the last position after feeding ``ids`` on top of ``cache`` (grown in place, a new one
-        when None); returns the cache."""
+        when None), or of every fed position (one row each) with ``every``; returns the cache."""
         cache = cache if cache is not None else self.new_cache()
         past, t = cache.length, len(ids)
         end = past + t
@@ -150,6 +150,8 @@ class FastLlama:
             gate, up = F.linear(self._rms(x, post_norm), gate_up).chunk(2, dim=-1)
             x = x + F.linear(F.silu(gate) * up, down)
         cache.length = end
+        if every:
+            return F.linear(self._rms(x, self.norm), self.lm_head), cache
         return F.linear(self._rms(x[-1:], self.norm), self.lm_head)[0], cache
 
 
