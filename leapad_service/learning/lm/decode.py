@@ -74,9 +74,12 @@ class GreedyDecoder:
 
     def __call__(self, messages: list[dict]) -> Generation:
         """Greedy reply to a chat prompt."""
+        return self.generate(prompt_ids(self.tokenizer, messages))
+
+    def generate(self, ids: list[int]) -> Generation:
+        """Greedy reply to a prompt's token ids (chat template applied)."""
         import torch
 
-        ids = prompt_ids(self.tokenizer, messages)
         self._decoded = (0, "")
         with torch.inference_mode():
             if self.fast is not None:

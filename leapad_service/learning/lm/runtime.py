@@ -7,10 +7,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from leapad_service.chat_format.prompt import ReplyFormatError, parse_reply, prompt_id
-from leapad_service.chat_format.shots import HEURISTIC_SYSTEM_PROMPT, Shot, messages
+from leapad_service.chat_format.shots import HEURISTIC_SYSTEM_PROMPT, Shot
 from leapad_service.learning.hf import load, pick_device
 from leapad_service.learning.lm.decode import Generation, GreedyDecoder
-from leapad_service.learning.lm.prompt import PromptBudgetError, chat_counter, fit_shots
+from leapad_service.learning.lm.prompt import PromptBudgetError, fit_shots, prompt_ids
 from leapad_service.schemas import MetaAction
 
 META_FILE = "leapad_lm.json"
@@ -60,7 +60,6 @@ class LMRunner:
         #: the reply budget: derived from the training replies by `train-lm`, else a generous default
         self.max_new_tokens = max_new_tokens or int(self.meta.get("max_new_tokens", DEFAULT_NEW_TOKENS))
         self.decoder = GreedyDecoder(self.model, self.tokenizer, self.max_new_tokens)
-        self.count = chat_counter(self.tokenizer)
         self.name = self.path.name
         #: the system prompt the model was fine-tuned with
         self.system_prompt = self.meta.get("system_prompt", HEURISTIC_SYSTEM_PROMPT)
@@ -77,11 +76,19 @@ class LMRunner:
     def answer(self, scene_text: str, shots: list[Shot]) -> LMAnswer:
         """Fit, decode and parse one decision."""
         system_prompt = self.system_prompt
+        counted: list[list[int]] = []
+
+        def count(msgs: list[dict]) -> int:
+            # fit_shots counts the prompt it returns last: its ids are the decoder's input (a 3-shot prompt
+            # takes milliseconds to render and tokenize)
+            counted[:] = [prompt_ids(self.tokenizer, msgs)]
+            return len(counted[0])
+
         try:
-            used, _ = fit_shots(scene_text, shots, self.count, self.context - self.max_new_tokens, system_prompt)
+            used, _ = fit_shots(scene_text, shots, count, self.context - self.max_new_tokens, system_prompt)
         except PromptBudgetError as exc:
             return LMAnswer(None, "", "", f"prompt over budget: {exc}", [], None)
-        gen = self.decoder(messages(scene_text, used, system_prompt))
+        gen = self.decoder.generate(counted[0])
         try:
             reasoning, action = parse_reply(gen.text)
         except ReplyFormatError as exc:
