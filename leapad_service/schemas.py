@@ -342,6 +342,7 @@ class CaseResult(BaseModel):
     fallbacks: int = Field(0, description="decisions a fallback answered (e.g. an LLM reply that stayed unparsable)")
     parse_failures: int = Field(0, description="of those, decisions whose model reply did not parse")
     decision_latency_ms_mean: float = 0.0
+    decision_latency_ms_p50: float = 0.0
     decision_latency_ms_p99: float = 0.0
     cache_lookups: int = Field(0, description="decisions that asked the LLM response cache")
     cache_hits: int = Field(0, description="...and were answered from it")
@@ -370,6 +371,7 @@ class RunSummary(BaseModel):
     parse_failures: int = Field(0, description="decisions whose model reply did not parse")
     fallback_rate: float = Field(0.0, description="fallbacks / decisions")
     parse_failure_rate: float = Field(0.0, description="parse failures / decisions")
+    decision_latency_ms_p50: float = Field(0.0, description="median over the scored cases of their latency p50")
 
 
 class CaseSpec(BaseModel):

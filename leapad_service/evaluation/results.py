@@ -241,5 +241,5 @@ def summary_markdown(s: RunSummary) -> str:
         f"DS {s.ds_mean:.1f} ± {s.ds_std:.1f} · RC {s.rc_mean:.1f} ± {s.rc_std:.1f} · "
         f"IS {s.is_mean:.1f} ± {s.is_std:.1f} · {s.km_driven:.2f} km driven · infractions/km: {per_km} · "
         f"fallbacks {100 * s.fallback_rate:.1f}% of {s.decisions} decisions "
-        f"(unparsable replies {100 * s.parse_failure_rate:.1f}%){cache}"
+        f"(unparsable replies {100 * s.parse_failure_rate:.1f}%) · decision p50 {s.decision_latency_ms_p50:.0f} ms{cache}"
     )

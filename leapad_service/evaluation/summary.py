@@ -45,6 +45,7 @@ def summarize(results: list[CaseResult]) -> RunSummary:
         decisions=decisions, fallbacks=fallbacks, parse_failures=parse_failures,
         fallback_rate=round(fallbacks / decisions, 4) if decisions else 0.0,
         parse_failure_rate=round(parse_failures / decisions, 4) if decisions else 0.0,
+        decision_latency_ms_p50=round(float(np.median([r.decision_latency_ms_p50 for r in scored])), 4),
     )
 
 

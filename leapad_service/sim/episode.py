@@ -131,6 +131,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
         sim_time_s=round(world.time() - setup.time, 2), wall_time_s=round(time.perf_counter() - wall0, 3),
         decisions=len(frames), fallbacks=fallbacks,
         decision_latency_ms_mean=round(float(lat.mean()), 4),
+        decision_latency_ms_p50=round(float(np.percentile(lat, 50)), 4),
         decision_latency_ms_p99=round(float(np.percentile(lat, 99)), 4),
         cache_lookups=sum(1 for f in frames if f.cache_hit is not None),
         cache_hits=sum(1 for f in frames if f.cache_hit),

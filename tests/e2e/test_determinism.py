@@ -19,7 +19,8 @@ REPO = ROOT
 DRIVE = ["sumo_scenarios/towns/random_urban/short/14.sumocfg", "sumo_scenarios/towns/random_urban/short/08.sumocfg",
          "sumo_scenarios/towns/arterial_stop/short/03.sumocfg"]
 TEST = ["sumo_scenarios/towns/grid_signals/short/06.sumocfg", "sumo_scenarios/towns/grid_signals/short/07.sumocfg"]
-WALL = {"wall_time_s", "decision_latency_ms_mean", "decision_latency_ms_p99", "case"}  # times and paths
+# times and paths
+WALL = {"wall_time_s", "decision_latency_ms_mean", "decision_latency_ms_p50", "decision_latency_ms_p99", "case"}
 
 
 def copy_repo(dst: Path) -> Path:
