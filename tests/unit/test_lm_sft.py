@@ -47,24 +47,33 @@ def test_tiny_lm_learns_the_format_and_stays_below_the_fallback_bound(base, sft)
 
 
 def test_drafted_decoding_writes_the_greedy_replies_in_fewer_passes(base, sft):
+    from leapad_service.chat_format.shots import messages
+    from leapad_service.learning.lm.decode import GreedyDecoder
+    from leapad_service.learning.lm.prompt import prompt_ids
     from leapad_service.learning.lm.shots import ShotIndex
 
     bank, root = base
     index = ShotIndex.from_bank(bank)
-    plain, drafted = LMRunner(root / "sft", "cpu"), LMRunner(root / "sft", "cpu")
-    plain.decoder.draft_tokens = 0
-    passes = {"plain": 0, "drafted": 0}
+    runner = LMRunner(root / "sft", "cpu")
+    tok, budget = runner.tokenizer, runner.max_new_tokens
+    decoders = {"plain": GreedyDecoder(runner.model, tok, budget, draft_tokens=0),
+                "drafted": GreedyDecoder(runner.model, tok, budget),
+                # the model's own forward and cache, as on a GPU
+                "hf plain": GreedyDecoder(runner.model, tok, budget, draft_tokens=0, lean=False),
+                "hf drafted": GreedyDecoder(runner.model, tok, budget, lean=False)}
+    assert decoders["drafted"].fast is not None and decoders["hf drafted"].fast is None
+    passes = dict.fromkeys(decoders, 0)
     for i in range(0, len(index), 9):
         for k in (0, 2):
             hits = index.neighbours(index.vectors[i], k, exclude_case=index.cases[i]) if k else []
-            a = plain.answer(index.samples[i].scene_text, index.shots(hits))
-            b = drafted.answer(index.samples[i].scene_text, index.shots(hits))
-            assert b.reply == a.reply and b.generation.stopped == a.generation.stopped
-            assert b.generation.new_tokens == a.generation.new_tokens
-            passes["plain"] += a.generation.forward_passes
-            passes["drafted"] += b.generation.forward_passes
+            ids = prompt_ids(tok, messages(index.samples[i].scene_text, index.shots(hits), runner.system_prompt))
+            gens = {name: d.generate(ids) for name, d in decoders.items()}
+            ref = gens["plain"]
+            for name, g in gens.items():
+                assert (g.text, g.stopped, g.new_tokens) == (ref.text, ref.stopped, ref.new_tokens), name
+                passes[name] += g.forward_passes
     # the replies repeat the format and each other: most drafted tokens are kept
-    assert passes["drafted"] < passes["plain"] / 2
+    assert passes["drafted"] < passes["plain"] / 2 and passes["hf drafted"] < passes["hf plain"] / 2
 
 
 def test_lora_on_the_cpu_merges_into_a_plain_model_and_is_seeded(base):

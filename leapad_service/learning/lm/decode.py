@@ -56,18 +56,78 @@ class Generation:
     forward_passes: int = 0  #: model calls after the prompt's (fewer than new tokens where drafts were kept)
 
 
+class _LeanModel:
+    """The lean Llama-family forward (:mod:`.fastllama`) with its cache."""
+
+    croppable = True
+
+    def __init__(self, fast: fastllama.FastLlama) -> None:
+        self.fast, self.cache = fast, None
+
+    @property
+    def length(self) -> int:
+        return self.cache.length if self.cache is not None else 0
+
+    def crop(self, n: int) -> None:
+        if self.cache is not None:
+            self.cache.crop(n)
+
+    def feed(self, ids: list[int]):
+        rows, self.cache = self.fast.forward(ids, self.cache, every=True)
+        return rows
+
+
+class _HFModel:
+    """The model's own forward with its ``DynamicCache`` (accelerators, architectures the lean forward does not
+    reproduce). A cache it cannot cut back (sliding windows, recurrent layers) is dropped instead: the prompt is
+    then fed whole and no draft is checked."""
+
+    def __init__(self, model) -> None:
+        import inspect
+
+        self.model, self.past = model, None
+        self.device = next(model.parameters()).device
+        self.croppable = True
+        # transformers 5 renamed the cache argument and output; 4.x knows only the old name
+        self._kw = "cache" if "cache" in inspect.signature(model.forward).parameters else "past_key_values"
+
+    @property
+    def length(self) -> int:
+        return self.past.get_seq_length() if self.past is not None else 0
+
+    def crop(self, n: int) -> None:
+        if self.past is None or n >= self.length:
+            return
+        if n == 0 or not self.croppable:
+            self.past = None
+            return
+        self.past.crop(n - self.length)  # a negative count removes that many (transformers 4 and 5 alike)
+
+    def feed(self, ids: list[int]):
+        import torch
+        from transformers import DynamicCache
+
+        out = self.model(input_ids=torch.tensor([ids], device=self.device), use_cache=True, **{self._kw: self.past})
+        self.past = getattr(out, self._kw)
+        layers = getattr(self.past, "layers", None)
+        self.croppable = type(self.past) is DynamicCache and (
+            layers is None or all(type(layer).__name__ == "DynamicLayer" for layer in layers))
+        return out.logits[0]
+
+
 class GreedyDecoder:
     """Greedy decoding over a causal LM: the lean Llama-family forward on the CPU, the model's own elsewhere."""
 
-    def __init__(self, model, tokenizer, max_new_tokens: int, draft_tokens: int = DRAFT_TOKENS) -> None:
+    def __init__(self, model, tokenizer, max_new_tokens: int, draft_tokens: int = DRAFT_TOKENS,
+                 lean: bool = True) -> None:
         self.model, self.tokenizer = model, tokenizer
         self.max_new_tokens = max_new_tokens
         self.draft_tokens = draft_tokens
         self._recent: list[list[int]] = []
-        self.device = next(model.parameters()).device
-        self.fast = fastllama.FastLlama(model) if self.device.type == "cpu" and fastllama.supports(model) else None
+        device = next(model.parameters()).device
+        self.fast = fastllama.FastLlama(model) if lean and device.type == "cpu" and fastllama.supports(model) else None
+        self._lm = _LeanModel(self.fast) if self.fast is not None else _HFModel(model)
         self._ids: list[int] = []
-        self._cache = None
         self._actions = action_tokens(tokenizer)
         self._raw = getattr(tokenizer, "backend_tokenizer", None)
         self._decoded: tuple[int, str] = (0, "")
@@ -82,11 +142,7 @@ class GreedyDecoder:
 
         self._decoded = (0, "")
         with torch.inference_mode():
-            if self.fast is not None:
-                new, reused, stopped, passes = self._run_fast(ids)
-            else:
-                (new, stopped), reused = self._run_hf(ids), 0
-                passes = max(len(new) - 1, 0)
+            new, reused, stopped, passes = self._run(ids)
         return Generation(self.tokenizer.decode(new, skip_special_tokens=True).strip(), len(ids), reused, len(new),
                           stopped, passes)
 
@@ -111,16 +167,18 @@ class GreedyDecoder:
         new.append(token)
         return "decision" if decision_complete(self._text(new)) else None
 
-    def _run_fast(self, ids: list[int]) -> tuple[list[int], int, str, int]:
+    def _run(self, ids: list[int]) -> tuple[list[int], int, str, int]:
+        lm = self._lm
         # keep the previous prompt's longest common prefix (at least one prompt token must be fed)
         n = 0
         for a, b in zip(self._ids, ids[:-1]):
             if a != b:
                 break
             n += 1
-        cache = self._cache.crop(n) if self._cache is not None else None
-        logits, cache = self.fast.forward(ids[n:], cache)
-        self._ids, self._cache = ids, cache
+        lm.crop(n)
+        n = lm.length
+        logits = lm.feed(ids[n:])[-1]
+        self._ids = ids
         new: list[int] = []
         stopped, passes = self._step_done(new, logits), 0
         if stopped:
@@ -131,8 +189,9 @@ class GreedyDecoder:
         try:
             while len(new) < self.max_new_tokens:
                 # the last chosen token is not in the cache yet: feed it with a draft of what may follow it
-                draft = lookup.draft(min(self.draft_tokens, self.max_new_tokens - len(new) - 1))
-                rows, cache = self.fast.forward([new[-1], *draft], cache, every=True)
+                room = min(self.draft_tokens, self.max_new_tokens - len(new) - 1)
+                draft = lookup.draft(room) if lm.croppable else []
+                rows = lm.feed([new[-1], *draft])
                 passes += 1
                 for i, row in enumerate(rows):
                     before = len(new)
@@ -144,24 +203,8 @@ class GreedyDecoder:
                         break
                     if i < len(draft) and new[before:] != [draft[i]]:
                         # the model chose otherwise: what the draft put in the cache after this point goes
-                        cache.crop(cache.length - (len(draft) - i))
+                        lm.crop(lm.length - (len(draft) - i))
                         break
             return new, n, "budget", passes
         finally:
             self._recent = [new, *self._recent][:RECENT_REPLIES]
-
-    def _run_hf(self, ids: list[int]) -> tuple[list[int], str]:
-        """Plain greedy steps through the model's own forward (accelerators, architectures the lean forward
-        does not reproduce)."""
-        import torch
-
-        past, x = None, torch.tensor([ids], device=self.device)
-        new: list[int] = []
-        for _ in range(self.max_new_tokens):
-            out = self.model(input_ids=x, past_key_values=past, use_cache=True)
-            past = out.past_key_values
-            stopped = self._step_done(new, out.logits[0, -1])
-            if stopped:
-                return new, stopped
-            x = torch.tensor([[new[-1]]], device=self.device)
-        return new, "budget"
