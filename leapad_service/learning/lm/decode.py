@@ -72,9 +72,9 @@ class _LeanModel:
         if self.cache is not None:
             self.cache.crop(n)
 
-    def feed(self, ids: list[int]):
-        rows, self.cache = self.fast.forward(ids, self.cache, every=True)
-        return rows
+    def feed(self, ids: list[int], last_only: bool = False):
+        rows, self.cache = self.fast.forward(ids, self.cache, every=not last_only)
+        return rows.unsqueeze(0) if last_only else rows
 
 
 class _HFModel:
@@ -88,8 +88,10 @@ class _HFModel:
         self.model, self.past = model, None
         self.device = next(model.parameters()).device
         self.croppable = True
+        params = inspect.signature(model.forward).parameters
         # transformers 5 renamed the cache argument and output; 4.x knows only the old name
-        self._kw = "cache" if "cache" in inspect.signature(model.forward).parameters else "past_key_values"
+        self._kw = "cache" if "cache" in params else "past_key_values"
+        self._keep = next((k for k in ("logits_to_keep", "num_logits_to_keep") if k in params), None)
 
     @property
     def length(self) -> int:
@@ -103,11 +105,14 @@ class _HFModel:
             return
         self.past.crop(n - self.length)  # a negative count removes that many (transformers 4 and 5 alike)
 
-    def feed(self, ids: list[int]):
+    def feed(self, ids: list[int], last_only: bool = False):
         import torch
         from transformers import DynamicCache
 
-        out = self.model(input_ids=torch.tensor([ids], device=self.device), use_cache=True, **{self._kw: self.past})
+        kwargs = {self._kw: self.past}
+        if last_only and self._keep:
+            kwargs[self._keep] = 1
+        out = self.model(input_ids=torch.tensor([ids], device=self.device), use_cache=True, **kwargs)
         self.past = getattr(out, self._kw)
         layers = getattr(self.past, "layers", None)
         self.croppable = type(self.past) is DynamicCache and (
@@ -177,7 +182,9 @@ class GreedyDecoder:
             n += 1
         lm.crop(n)
         n = lm.length
-        logits = lm.feed(ids[n:])[-1]
+        # a prompt's logits are needed at its last position only (the vocabulary projection of every
+        # position would cost a few milliseconds)
+        logits = lm.feed(ids[n:], last_only=True)[-1]
         self._ids = ids
         new: list[int] = []
         stopped, passes = self._step_done(new, logits), 0
