@@ -44,20 +44,40 @@ def frame_prompts(index, path: Path, decisions: int) -> list[tuple[str, list]]:
     rows = {s.id: i for i, s in enumerate(index.samples)}
     prompts = []
     with path.open() as f:
-        for line in f:
-            frame = json.loads(line)
-            if frame.get("scene") is None:
-                continue
+        for number, line in enumerate(f, 1):
+            try:
+                frame = json.loads(line)
+            except json.JSONDecodeError as exc:
+                raise SystemExit(f"{path}:{number}: not a frame log line ({exc.msg})") from None
+            if not isinstance(frame, dict) or not isinstance(frame.get("scene"), str) or not frame["scene"]:
+                continue  # a line without a scene (none was described at that step) is no decision to replay
+            memories = frame.get("memories") or []
+            if not isinstance(memories, list):
+                raise SystemExit(f"{path}:{number}: 'memories' is not a list of memory ids")
             shots = []
-            for memory_id in frame.get("memories") or []:
-                if memory_id not in rows:
-                    raise SystemExit(f"{path}: memory {memory_id} is not in the bank given by --memory")
+            for memory_id in memories:
+                if not isinstance(memory_id, int) or memory_id not in rows:
+                    raise SystemExit(f"{path}:{number}: memory {memory_id!r} is not in the bank given by --memory")
                 i = rows[memory_id]
                 shots.append(Shot(index.samples[i].scene_text, index.replies[i], 1.0, memory_id))
             prompts.append((frame["scene"], shots))
             if len(prompts) == decisions:
                 break
     return prompts
+
+
+def _count(text: str) -> int:
+    value = int(text)
+    if not 0 <= value <= 64:
+        raise argparse.ArgumentTypeError(f"{value} is not in 0..64")
+    return value
+
+
+def _positive(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{value} is not a positive count")
+    return value
 
 
 def main() -> None:
@@ -69,11 +89,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("model")
     parser.add_argument("--memory", required=True)
-    parser.add_argument("--decisions", type=int, default=20)
+    parser.add_argument("--decisions", type=_positive, default=20)
     parser.add_argument("--shots", type=int, default=3)
     parser.add_argument("--frames", type=Path, help="a frames JSONL of `leapad eval --out RUN` to replay")
-    parser.add_argument("--draft", type=int, action="append", help="drafted tokens a pass may check (repeatable)")
-    parser.add_argument("--rounds", type=int, default=1)
+    parser.add_argument("--draft", type=_count, action="append", help="drafted tokens a pass may check (repeatable)")
+    parser.add_argument("--rounds", type=_positive, default=1)
     args = parser.parse_args()
     runner = LMRunner(args.model, "cpu", threads=1)
     bank = MemoryBank(MemorySettings(url=args.memory))

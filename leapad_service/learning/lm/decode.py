@@ -2,7 +2,7 @@
 system prompt always, the shots too when the same memories come back), and a stop as soon as the decision
 is written or the reply's token budget is spent.
 
-On the CPU the decoding is speculative: tokens drafted from what the model has seen (the prompt, its recent
+The decoding is speculative: tokens drafted from what the model has seen (the prompt, its recent
 replies, the reply so far; :mod:`.lookup`) are checked in one forward pass, and the prefix the model agrees
 with is kept. A small model's step costs the framework's per-operation overhead more than arithmetic, so
 checking eight tokens costs about two steps, and the reply is still the greedy one.
@@ -19,7 +19,6 @@ from dataclasses import dataclass
 
 from leapad_service.learning.lm import fastllama
 from leapad_service.learning.lm.lookup import NgramLookup
-from leapad_service.learning.lm.prompt import prompt_ids
 
 _DECISION = re.compile(r"##\s*Decision\s*\n\s*(?P<word>[A-Za-z]+)(?P<end>\s)?")
 _SLOT = re.compile(r"##\s*Decision\s*\n\s*$")
@@ -113,10 +112,13 @@ class _HFModel:
         if last_only and self._keep:
             kwargs[self._keep] = 1
         out = self.model(input_ids=torch.tensor([ids], device=self.device), use_cache=True, **kwargs)
-        self.past = getattr(out, self._kw)
-        layers = getattr(self.past, "layers", None)
-        self.croppable = type(self.past) is DynamicCache and (
-            layers is None or all(type(layer).__name__ == "DynamicLayer" for layer in layers))
+        if self.past is None:  # a new cache: whether it can be cut back is decided once
+            self.past = getattr(out, self._kw)
+            layers = getattr(self.past, "layers", None)
+            self.croppable = type(self.past) is DynamicCache and (
+                layers is None or all(type(layer).__name__ == "DynamicLayer" for layer in layers))
+        else:
+            self.past = getattr(out, self._kw)
         return out.logits[0]
 
 
@@ -125,7 +127,7 @@ class GreedyDecoder:
 
     def __init__(self, model, tokenizer, max_new_tokens: int, draft_tokens: int = DRAFT_TOKENS,
                  lean: bool = True) -> None:
-        self.model, self.tokenizer = model, tokenizer
+        self.tokenizer = tokenizer
         self.max_new_tokens = max_new_tokens
         self.draft_tokens = draft_tokens
         self._recent: list[list[int]] = []
@@ -136,10 +138,6 @@ class GreedyDecoder:
         self._actions = action_tokens(tokenizer)
         self._raw = getattr(tokenizer, "backend_tokenizer", None)
         self._decoded: tuple[int, str] = (0, "")
-
-    def __call__(self, messages: list[dict]) -> Generation:
-        """Greedy reply to a chat prompt."""
-        return self.generate(prompt_ids(self.tokenizer, messages))
 
     def generate(self, ids: list[int]) -> Generation:
         """Greedy reply to a prompt's token ids (chat template applied)."""
