@@ -4,14 +4,16 @@
 FROM python:3.11-slim
 WORKDIR /app
 COPY pyproject.toml setup.py README.md ./
+COPY lock ./lock
 COPY leapad_service ./leapad_service
 COPY sumo_scenarios ./sumo_scenarios
 COPY migrations ./migrations
 COPY benchmarks ./benchmarks
-# torch is pinned in pyproject.toml; pass --build-arg PIP_EXTRA_INDEX_URL=<a CPU wheel index> to skip its
-# multi-GB CUDA build
+# the lock pins torch's CPU build (2.13.0+cpu): pass --build-arg PIP_EXTRA_INDEX_URL=<PyTorch's CPU wheel index>
 ARG PIP_EXTRA_INDEX_URL=""
-RUN pip install --no-cache-dir ".[scale]" && rm -rf /app/build
+# the committed lock (exact versions and hashes), then the package alone
+RUN pip install --no-cache-dir -r lock/scale.txt && pip install --no-cache-dir --no-deps --no-build-isolation . \
+    && rm -rf /app/build
 WORKDIR /data
 ENTRYPOINT ["leapad"]
 CMD ["--help"]
