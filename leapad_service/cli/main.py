@@ -274,7 +274,12 @@ def demo_cmd(
     import sys
 
     from leapad_service.cli.demo import default_cache_dir, run_demo
+    from leapad_service.memory.encoders import EncoderError, check_local_encoder
 
+    try:
+        check_local_encoder(get_settings().memory.embeddings)
+    except EncoderError as exc:
+        _fail(exc)
     rows = run_demo(out, get_settings(), workers, echo=typer.echo, seeds=seeds,
                     cache_dir=(cache_dir or default_cache_dir()) if cache else None, progress=sys.stderr.isatty())
     typer.echo("\n".join(rows))

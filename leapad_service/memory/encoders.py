@@ -37,6 +37,21 @@ def normalise(vectors: np.ndarray) -> np.ndarray:
     return vectors / np.where(norms == 0, 1.0, norms)
 
 
+def incompatible_stack_message(exc: BaseException) -> str:
+    """One line saying which installed embedding packages failed to embed, and how to get the locked ones."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    def installed(name: str) -> str:
+        try:
+            return f"{name} {version(name)}"
+        except PackageNotFoundError:
+            return f"{name} (not installed)"
+
+    reason = " ".join(f"{type(exc).__name__}: {exc}".split())[:200]
+    return (f"the installed embedding stack cannot embed text ({installed('wordllama')}, {installed('tokenizers')}; "
+            f"{reason}); install the locked versions: pip install -r lock/run.txt")
+
+
 class WordLlamaEncoder:
     """The 256-d WordLlama model that ships inside the wordllama wheel; never downloads.
 
@@ -49,8 +64,14 @@ class WordLlamaEncoder:
 
         if not 0 < dim <= 256:
             raise ValueError(f"WordLlama ships 256-d weights; dim must be 1..256, not {dim}")
-        self._model = WordLlama.load(cache_dir=Path(wordllama.__file__).parent, disable_download=True,
-                                     trunc_dim=dim if dim < 256 else None)
+        try:
+            self._model = WordLlama.load(cache_dir=Path(wordllama.__file__).parent, disable_download=True,
+                                         trunc_dim=dim if dim < 256 else None)
+            # one embedding at start-up: an incompatible tokenizers release fails here, in one line, instead of
+            # with a traceback in the first worker that embeds a scene
+            self._model.embed(["start-up check"])
+        except Exception as exc:
+            raise EncoderError(incompatible_stack_message(exc)) from exc
         self.dim = dim
         self.name = f"wordllama-l2_supercat-{dim}"
 
@@ -109,3 +130,10 @@ def make_encoder(cfg: EmbeddingsSettings) -> TextEncoder:
         except (FileNotFoundError, KeyError, ValueError) as exc:
             raise EncoderError(str(exc)) from exc
     return OpenAIEmbeddingsEncoder(cfg)
+
+
+def check_local_encoder(cfg: EmbeddingsSettings) -> None:
+    """Load the in-process encoder the settings name and embed once, so an install that cannot embed fails
+    before any work starts (an endpoint or a learned encoder is checked where it is first used)."""
+    if cfg.backend == "wordllama":
+        make_encoder(cfg).close()
