@@ -14,7 +14,7 @@ from leapad_service.cli.experiments import experiment_app
 from leapad_service.cli.lm import lm_init_cmd, train_encoder_cmd, train_lm_cmd
 from leapad_service.cli.memory import MEMORY_HELP, accumulate_cmd, db_app, memory_app, relabel_cmd
 from leapad_service.cli.scenarios import scenarios_app
-from leapad_service.config import get_settings, with_overrides
+from leapad_service.config import Settings, get_settings, with_overrides
 from leapad_service.evaluation.cases import CaseSelectionError, select_cases
 from leapad_service.evaluation.evaluate import evaluate
 from leapad_service.evaluation.results import ResumeMismatchError, summary_markdown
@@ -22,6 +22,7 @@ from leapad_service.evaluation.runner import AgentBuildError
 from leapad_service.evaluation.summary import fallback_warning
 from leapad_service.logs import setup_logging
 from leapad_service.services.registry import agent_names
+from leapad_service.sim.display import NO_DISPLAY_HINT, display_problem
 
 
 class Executor(StrEnum):
@@ -106,6 +107,8 @@ def eval_cmd(
     if gui:
         if executor == Executor.ray:
             raise typer.BadParameter("--gui drives one local sumo-gui: it does not combine with --executor ray")
+        if problem := display_problem(os.environ):
+            raise typer.BadParameter(f"{problem}: {NO_DISPLAY_HINT}", param_hint="--gui")
         # the worker processes inherit it and pick TraCI when they import the loop (sim/sumo_api.py)
         os.environ["LEAPAD_GUI"] = "true"
         get_settings.cache_clear()
@@ -113,11 +116,13 @@ def eval_cmd(
     settings = with_overrides(get_settings(), ego_id=ego_id, backend=backend.value if backend else None,
                               model=model, memory=memory, shots=shots, ego_route=ego_route, ego_depart=ego_depart,
                               noise=noise)
+    if settings.heuristic.model and (note := ensemble_note(Path(settings.heuristic.model))):
+        typer.echo(note, err=True)
     if reflect:
         return _eval_with_reflection(cases, agent, out, settings, workers, seed, resume, net, worker)
     try:
         selected = select_cases(cases)
-        store, summary = evaluate(
+        _, summary = evaluate(
             selected.cases, agent, out, settings, workers=workers or settings.workers, seed=seed, resume=resume,
             net=net, executor=Executor(executor).value, address=address, roots=selected.roots,
         )
@@ -125,15 +130,26 @@ def eval_cmd(
         raise typer.BadParameter(str(exc)) from exc
     except AgentBuildError as exc:
         _fail(exc)
-    for r in store.ordered():
-        if r.error:
-            typer.echo(f"FAILED {r.case}: {r.error}", err=True)
     typer.echo(summary_markdown(summary))
+    if summary.failed:  # each failure was logged once as it happened
+        typer.echo(f"{summary.failed} of {summary.cases} cases failed (errors in {out / 'results.json'})", err=True)
     if warning := fallback_warning(summary):
         typer.echo(warning, err=True)
     typer.echo(f"results: {out / 'results.json'}  table: {out / 'results.md'}")
     if summary.failed:
         raise typer.Exit(code=1)
+
+
+def ensemble_note(model: Path) -> str | None:
+    """The line that says a ``--model`` folder holds several checkpoints and is driven as their ensemble."""
+    from leapad_service.learning.heuristic import checkpoint_paths
+
+    members = checkpoint_paths(model)
+    if len(members) < 2:
+        return None
+    return (f"{model} holds {len(members)} checkpoints ({', '.join(p.name for p in members)}): driving their "
+            f"ensemble, which averages their action probabilities; pass one of them (e.g. {members[0]}) for a "
+            "single model")
 
 
 def _fail(exc: Exception) -> None:
@@ -193,6 +209,23 @@ class Service(StrEnum):
     worker = "worker"
 
 
+def api_banner(settings: Settings, base: str) -> list[str]:
+    """What ``leapad serve api`` prints first: where it listens, how to log in, and a loud warning when no
+    key is configured (every write is then refused and reads answer 403)."""
+    lines = [f"leapad API on {base}  (docs {base}/docs, dashboard {base}/admin)"]
+    if settings.api.api_key.get_secret_value():
+        lines.append(f"log in to the dashboard at {base}/admin/login with the key in LEAPAD_API__API_KEY; "
+                     "API clients send it as the X-API-Key header")
+        return lines
+    reads = ("reads are public (LEAPAD_API__PUBLIC_READ)" if settings.api.public_read else
+             "reads answer 403" + (" except with LEAPAD_API__READ_KEY" if settings.api.read_key.get_secret_value()
+                                   else ""))
+    lines.append(f"WARNING: no API key is configured: every write is refused and {reads}, and nobody can log in "
+                 "to the dashboard. Start it with a key: LEAPAD_API__API_KEY=$(python3 -c 'import secrets; "
+                 "print(secrets.token_urlsafe(32))') leapad serve api")
+    return lines
+
+
 @app.command("serve")
 def serve_cmd(
     service: Annotated[Service, typer.Argument(help="which service")],
@@ -223,8 +256,8 @@ def serve_cmd(
             asgi = create_app(settings)
         except BankFileError as exc:
             raise typer.BadParameter(str(exc)) from exc
-        base = f"http://{bind}:{bound_port}"
-        typer.echo(f"leapad API on {base}  (docs {base}/docs, dashboard {base}/admin)")
+        for line in api_banner(settings, f"http://{bind}:{bound_port}"):
+            typer.echo(line, err=line.startswith("WARNING"))
         # log_config=None: uvicorn's records go through the package's logging set-up (text or JSON lines)
         return uvicorn.run(asgi, host=bind, port=bound_port, log_config=None, access_log=settings.access_log)
     export_overrides(model=model, memory=memory)

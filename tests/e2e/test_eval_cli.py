@@ -34,6 +34,9 @@ def test_eval_writes_results_and_isolates_bad_cases(constructed_cases, tmp_path)
     assert by_case[cases[1]]["ds"] == pytest.approx(70.0)
     assert by_case[cases[2]]["ds"] == pytest.approx(80.0)
     assert "not valid XML" in by_case[cases[3]]["error"]
+    # each failure once on stderr (its log line), then one count
+    assert proc.stderr.count("not valid XML") == 1 and proc.stderr.count("case file not found") == 1, proc.stderr
+    assert f"3 of 6 cases failed (errors in {out / 'results.json'})" in proc.stderr
     assert "case file not found" in by_case[cases[4]]["error"]
     assert "No connection between edge 'AB' and edge 'NB'" in by_case[cases[5]]["error"]
     assert doc["summary"]["scored"] == 3 and doc["summary"]["failed"] == 3
