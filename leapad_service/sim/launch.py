@@ -3,6 +3,13 @@
 The loop always runs SUMO at ``Settings.step_length`` (``LEAPAD_STEP_LENGTH``, default 0.1 s), whatever step
 the case's .sumocfg asks for: the executor's PID, the scoring rules (stop-sign speeds, blocked time) and the
 decision rate (``decision_hz``, a whole number of steps) are defined on it. A different config step is logged.
+
+SUMO is never handed a case's own .sumocfg (``-c``): every option in one applies, outputs and logs included,
+and a case may come from an upload. The loop writes the command line itself from what the case loader
+resolved (network, routes, additional files, begin) plus the config's options that only shape the simulation
+(:data:`KEPT_OPTIONS`: end, teleports, insertion, pedestrians, routing, ...). Every other option (outputs,
+``log``, ``save-configuration``, ``output-prefix``, GUI settings, weight files) is dropped, and the dropped
+names are logged.
 """
 
 from __future__ import annotations
@@ -14,6 +21,7 @@ import sumo
 
 from leapad_service.config import Settings
 from leapad_service.schemas import CaseSpec
+from leapad_service.sim.case import read_sumocfg
 from leapad_service.sim.case_files import CaseError
 from leapad_service.sim.sumo_api import GUI, TRACI, libsumo
 
@@ -28,16 +36,58 @@ def sumo_binary(gui: bool = False) -> str:
     return os.path.join(sumo.SUMO_HOME, "bin", "sumo-gui" if gui else "sumo")
 
 
+#: options of a case's .sumocfg that the loop passes on: they shape the simulation and name no file
+KEPT_OPTIONS = frozenset({
+    "end", "step-method.ballistic", "extrapolate-departpos", "lateral-resolution", "route-steps",
+    "no-internal-links", "ignore-junction-blocker", "ignore-route-errors", "ignore-accidents",
+    "intermodal-collision.action", "collision.stoptime", "intermodal-collision.stoptime",
+    "collision.check-junctions.mingap", "collision.mingap-factor", "keep-after-arrival", "max-num-vehicles",
+    "max-num-persons", "max-num-teleports", "scale", "scale-suffix", "waiting-time-memory", "startup-wait-threshold",
+    "max-depart-delay", "sloppy-insert", "eager-insert", "emergency-insert", "insertion-checks",
+    "random-depart-offset", "slope-centered", "time-to-impatience", "emergencydecel.warning-threshold",
+    "parking.maneuver", "use-stop-ended", "use-stop-started", "routing-algorithm", "replay-rerouting",
+})
+#: families of such options (a name ending in output, file or prefix is never kept, whatever its family)
+KEPT_PREFIXES = ("time-to-teleport.", "lanechange.", "tls.", "railsignal", "default.", "pedestrian.", "weights.",
+                 "persontrip.", "railway.", "device.rerouting.", "person-device.rerouting.", "overhead-wire.")
+#: what the loader has turned into files and times already, or the loop sets itself: not dropped, replaced
+_REPLACED = frozenset({"net-file", "route-files", "additional-files", "begin", "step-length", "seed",
+                       "collision.action", "collision.check-junctions", "time-to-teleport", "no-step-log",
+                       "no-warnings", "verbose", "duration-log.disable"})
+
+
+def kept_option(name: str) -> bool:
+    """Whether the loop passes a .sumocfg option on to SUMO (see the module docstring)."""
+    if name.endswith(("output", "file", "files", "prefix")):
+        return False
+    return name in KEPT_OPTIONS or name.startswith(KEPT_PREFIXES)
+
+
+def case_options(spec: CaseSpec) -> tuple[list[str], list[str]]:
+    """The case's files and kept options as command-line arguments, and the names of the options dropped."""
+    args = ["-n", str(spec.net_file), "-b", repr(spec.begin)]
+    if spec.route_files:
+        args += ["-r", ",".join(str(p) for p in spec.route_files)]
+    if spec.additional_files:
+        args += ["-a", ",".join(str(p) for p in spec.additional_files)]
+    if not spec.path.name.endswith(".sumocfg"):
+        return args, []
+    dropped = []
+    for name, value in read_sumocfg(spec.path).items():
+        if kept_option(name):
+            args.append(f"--{name}={value}")  # one argument: a value starting with '-' stays a value
+        elif name not in _REPLACED:
+            dropped.append(name)
+    return args, dropped
+
+
 def sumo_args(spec: CaseSpec, settings: Settings, seed: int) -> list[str]:
-    """Command-line options for one episode of ``spec``; they override the case's .sumocfg where both set one."""
+    """Command-line options for one episode of ``spec``: the case's files and kept options, then the loop's."""
     s = settings
-    if spec.path.name.endswith(".sumocfg"):
-        # -n repeats the config's network unless the user overrode it with --net.
-        args = ["-c", str(spec.path), "-n", str(spec.net_file)]
-    else:
-        args = ["-n", str(spec.net_file), "-r", ",".join(str(p) for p in spec.route_files)]
-        if spec.additional_files:
-            args += ["-a", ",".join(str(p) for p in spec.additional_files)]
+    args, dropped = case_options(spec)
+    if dropped:
+        log.info("case %s: options of its config the loop does not pass on to SUMO: %s", spec.case_id,
+                 ", ".join(sorted(dropped)[:20]))
     return args + [
         "--step-length", str(s.step_length),
         "--collision.check-junctions", "true",
