@@ -189,6 +189,19 @@ class HeuristicSettings(BaseModel):
                                                  "per worker process: more threads per worker only contend")
 
 
+class GateSettings(BaseModel):
+    """The gate from System I to System II: a proposal that breaks a hard constraint of the scene, or that System
+    I is not confident of, is decided by the Analytic Process for that frame."""
+
+    enabled: bool = Field(True, description="gate System I's decisions (`leapad eval --no-gate`: System I alone)")
+    min_confidence: float = Field(
+        0.6, ge=0, le=1, description="escalate when System I's calibrated probability of its action is below this")
+    ttc_s: float = Field(2.0, ge=0, description="escalate an action that keeps speed with a time to collision under "
+                                                "this [s]")
+    learn: bool = Field(True, description="store System II's answers to escalated frames in the memory bank after "
+                                          "the run (online relabelling)")
+
+
 class ReflectionSettings(BaseModel):
     """Reflection jobs: the backend that reflects and the durable queue they run on."""
 
@@ -225,6 +238,8 @@ class APISettings(BaseModel):
     read_key: SecretStr = Field(SecretStr(""), description="a second key that may only read (optional)")
     public_read: bool = Field(False, description="let reads through without a key (the bank holds what was learned)")
     runs_dir: str = Field("runs/api", description="where runs started through the API write their results")
+    runs_root: str = Field("runs", description="the dashboard lists every results folder below this one, whichever "
+                                               "command wrote it (leapad eval, the demo, the API)")
     uploads_dir: str = Field("runs/api-uploads", description="where POST /v1/cases unpacks uploaded case bundles")
     case_roots: list[str] | None = Field(
         None, description="folders a run's cases must lie in (JSON list); default: the bundled scenarios and "
@@ -263,6 +278,7 @@ class Settings(BaseSettings):
     analytic: AnalyticSettings = AnalyticSettings()
     memory: MemorySettings = MemorySettings()
     heuristic: HeuristicSettings = HeuristicSettings()
+    gate: GateSettings = GateSettings()
     reflection: ReflectionSettings = ReflectionSettings()
     services: ServicesSettings = ServicesSettings()
     api: APISettings = APISettings()
@@ -305,12 +321,16 @@ def get_settings() -> Settings:
 def with_overrides(settings: Settings, *, ego_id: str | None = None, backend: str | None = None,
                    model: str | None = None, memory: str | None = None, shots: int | None = None,
                    ego_route: str | None = None, ego_depart: float | None = None, noise: bool | None = None,
-                   **heuristic: object) -> Settings:
+                   gate: bool | None = None, learn: bool | None = None, **heuristic: object) -> Settings:
     """Settings with the command line's choices applied (None leaves a setting as configured); every command
     applies its options through this one helper."""
     data = settings.model_dump()
     if noise is not None:
         data["perception"]["noise"]["enabled"] = noise
+    if gate is not None:
+        data["gate"]["enabled"] = gate
+    if learn is not None:
+        data["gate"]["learn"] = learn
     if ego_id:
         data["ego_id"] = ego_id
     if ego_route:

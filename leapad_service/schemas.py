@@ -153,6 +153,11 @@ class Decision(BaseModel):
     fallback: str | None = Field(None, description="why a fallback answered instead of the first choice")
     cache_hit: bool | None = Field(None, description="LLM response cache: True hit, False miss, None not used")
     scene: SceneDescription | None = Field(None, description="the scene the decision was made on")
+    confidence: float | None = Field(None, description="System I: its calibrated probability of the action it "
+                                     "proposed; None for agents without a distribution")
+    escalated: bool = Field(False, description="the gate handed this frame to System II, which decided it")
+    escalation: str | None = Field(None, description="why the gate escalated (the failed checks, '; '-joined)")
+    proposal: MetaAction | None = Field(None, description="escalated frames: the action System I had proposed")
 
 
 class InfractionType(StrEnum):
@@ -227,6 +232,10 @@ class Frame(BaseModel):
     prompt_id: str | None = None
     fallback: str | None = None
     cache_hit: bool | None = None
+    confidence: float | None = None
+    escalated: bool = False
+    escalation: str | None = None
+    proposal: MetaAction | None = None
 
 
 class SampleSource(StrEnum):
@@ -341,6 +350,7 @@ class CaseResult(BaseModel):
     decisions: int = 0
     fallbacks: int = Field(0, description="decisions a fallback answered (e.g. an LLM reply that stayed unparsable)")
     parse_failures: int = Field(0, description="of those, decisions whose model reply did not parse")
+    escalations: int = Field(0, description="decisions the gate handed from System I to System II")
     decision_latency_ms_mean: float = 0.0
     decision_latency_ms_p50: float = 0.0
     decision_latency_ms_p99: float = 0.0
@@ -371,6 +381,8 @@ class RunSummary(BaseModel):
     parse_failures: int = Field(0, description="decisions whose model reply did not parse")
     fallback_rate: float = Field(0.0, description="fallbacks / decisions")
     parse_failure_rate: float = Field(0.0, description="parse failures / decisions")
+    escalations: int = Field(0, description="decisions the gate handed from System I to System II")
+    escalation_rate: float = Field(0.0, description="escalations / decisions")
     decision_latency_ms_p50: float = Field(0.0, description="median over the scored cases of their latency p50")
 
 

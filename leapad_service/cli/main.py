@@ -21,7 +21,7 @@ from leapad_service.evaluation.results import ResumeMismatchError, summary_markd
 from leapad_service.evaluation.runner import AgentBuildError
 from leapad_service.evaluation.summary import fallback_warning
 from leapad_service.logs import setup_logging
-from leapad_service.services.registry import agent_names
+from leapad_service.services.registry import GATED_AGENTS, agent_names
 from leapad_service.sim.display import NO_DISPLAY_HINT, display_problem
 
 
@@ -102,6 +102,12 @@ def eval_cmd(
                                            "worker, needs a display; LEAPAD_GUI_DELAY_MS per step)")] = False,
     noise: Annotated[bool | None, typer.Option(
         help="perception noise model on/off (default: settings, LEAPAD_PERCEPTION__NOISE__ENABLED)")] = None,
+    gate: Annotated[bool | None, typer.Option(
+        help="heuristic, heuristic-lm: System II decides the frames System I is unsure of or that break a hard "
+             "constraint (default: on, LEAPAD_GATE__ENABLED); --no-gate measures System I alone")] = None,
+    learn: Annotated[bool | None, typer.Option(
+        help="with the gate: store System II's answers to escalated frames in the bank after the run "
+             "(default: on, LEAPAD_GATE__LEARN)")] = None,
 ) -> None:
     """Score an agent over SUMO cases; writes OUT/results.json, results.csv and results.md."""
     if gui:
@@ -115,22 +121,25 @@ def eval_cmd(
         workers = 1
     settings = with_overrides(get_settings(), ego_id=ego_id, backend=backend.value if backend else None,
                               model=model, memory=memory, shots=shots, ego_route=ego_route, ego_depart=ego_depart,
-                              noise=noise)
+                              noise=noise, gate=gate, learn=learn)
     if settings.heuristic.model and (note := ensemble_note(Path(settings.heuristic.model))):
         typer.echo(note, err=True)
     if reflect:
         return _eval_with_reflection(cases, agent, out, settings, workers, seed, resume, net, worker)
+    collector = escalation_collector(agent, settings, out)
     try:
         selected = select_cases(cases)
         _, summary = evaluate(
             selected.cases, agent, out, settings, workers=workers or settings.workers, seed=seed, resume=resume,
-            net=net, executor=Executor(executor).value, address=address, roots=selected.roots,
+            net=net, executor=Executor(executor).value, address=address, roots=selected.roots, on_output=collector,
         )
     except (CaseSelectionError, ResumeMismatchError) as exc:
         raise typer.BadParameter(str(exc)) from exc
     except AgentBuildError as exc:
         _fail(exc)
     typer.echo(summary_markdown(summary))
+    if collector is not None:
+        typer.echo(_store_escalations(collector, settings))
     if summary.failed:  # each failure was logged once as it happened
         typer.echo(f"{summary.failed} of {summary.cases} cases failed (errors in {out / 'results.json'})", err=True)
     if warning := fallback_warning(summary):
@@ -138,6 +147,28 @@ def eval_cmd(
     typer.echo(f"results: {out / 'results.json'}  table: {out / 'results.md'}")
     if summary.failed:
         raise typer.Exit(code=1)
+
+
+def escalation_collector(agent: str, settings: Settings, out: Path):
+    """The hook that keeps a gated System I run's escalations as experience, or None where there are none to
+    keep (another agent, --no-gate, --no-learn)."""
+    if agent not in GATED_AGENTS or not (settings.gate.enabled and settings.gate.learn):
+        return None
+    from leapad_service.evaluation.escalations import EscalationCollector
+
+    return EscalationCollector(run_id=f"gate:{out.name}")
+
+
+def _store_escalations(collector, settings: Settings) -> str:
+    from leapad_service.memory.bank import MemoryBank
+
+    offered = len(collector.samples)
+    bank = MemoryBank(settings.memory)
+    try:
+        added = collector.store(bank)
+    finally:
+        bank.close()
+    return f"escalations: {added} of {offered} System II answers stored as experience in {settings.memory.url}"
 
 
 def ensemble_note(model: Path) -> str | None:

@@ -7,6 +7,7 @@ continues from what is on disk.
 from __future__ import annotations
 
 import csv
+import errno
 import io
 import json
 import os
@@ -56,18 +57,6 @@ def read_run(out_dir: str | Path) -> RunDocument | None:
         raise ResultsFileError(f"{path} is not a run's results: {str(exc).splitlines()[0]}") from exc
 
 
-def run_dirs(root: str | Path) -> list[Path]:
-    """Every folder below ``root`` that holds a readable results.json, newest first."""
-    found = []
-    for path in Path(root).rglob("results.json"):
-        try:
-            if read_run(path.parent) is not None:
-                found.append((path.stat().st_mtime, path.parent))
-        except (ResultsFileError, OSError):
-            continue  # not a run (e.g. a file some tool put there): not listed
-    return [d for _, d in sorted(found, key=lambda t: t[0], reverse=True)]
-
-
 def frames_path(out_dir: str | Path, case: str) -> Path:
     """Where a case's frame log lives in a results directory."""
     from leapad_service.sim.case import case_id_of
@@ -75,13 +64,38 @@ def frames_path(out_dir: str | Path, case: str) -> Path:
     return Path(out_dir) / "frames" / frames_file_name(case_id_of(case))
 
 
+class FramesFileError(ResultsFileError):
+    """A case's frame log that is damaged (truncated, not JSON lines, unreadable); the message says where."""
+
+
 def read_frames(out_dir: str | Path, case: str) -> list[dict]:
-    """Every recorded decision of a case, in order (empty when the case has no frame log)."""
+    """Every recorded decision of a case, in order (empty when the case has no frame log, or its name is one
+    no file can have); :class:`FramesFileError` when the log is damaged."""
     path = frames_path(out_dir, case)
-    if not path.is_file():
-        return []
+    try:
+        if not path.is_file():
+            return []
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise FramesFileError(f"the frame log {path.name} is damaged: not UTF-8 text at byte {exc.start}") from exc
+    except OSError as exc:
+        if exc.errno == errno.ENAMETOOLONG:
+            return []
+        raise FramesFileError(f"the frame log {path.name} cannot be read: {exc.strerror}") from exc
+    frames = []
     # JSONL ends lines at "\n" only (str.splitlines would split at U+2028 inside a reasoning text)
-    return [json.loads(line) for line in path.read_text(encoding="utf-8").split("\n") if line.strip()]
+    for number, line in enumerate(text.split("\n"), 1):
+        if not line.strip():
+            continue
+        try:
+            frame = json.loads(line)
+        except ValueError as exc:
+            raise FramesFileError(f"the frame log {path.name} is damaged at line {number} (truncated or not "
+                                  f"JSON): {exc}") from exc
+        if not isinstance(frame, dict):
+            raise FramesFileError(f"the frame log {path.name} is damaged at line {number}: not a frame object")
+        frames.append(frame)
+    return frames
 
 
 #: how Frame.model_dump_json writes the memories a decision used; a quote inside a JSON string is escaped, so
@@ -236,10 +250,12 @@ def summary_markdown(s: RunSummary) -> str:
     per_km = ", ".join(f"{k} {v:.2f}" for k, v in s.infractions_per_km.items() if v) or "none"
     cache = "" if s.cache_hit_rate is None else (
         f" · LLM cache hits {s.cache_hits}/{s.cache_lookups} ({100 * s.cache_hit_rate:.0f}%)")
+    escalated = f" · escalated to System II {100 * s.escalation_rate:.1f}%" if s.escalations else ""
     return (
         f"**{s.scored}/{s.cases} scored, {s.failed} failed.** "
         f"DS {s.ds_mean:.1f} ± {s.ds_std:.1f} · RC {s.rc_mean:.1f} ± {s.rc_std:.1f} · "
         f"IS {s.is_mean:.1f} ± {s.is_std:.1f} · {s.km_driven:.2f} km driven · infractions/km: {per_km} · "
         f"fallbacks {100 * s.fallback_rate:.1f}% of {s.decisions} decisions "
-        f"(unparsable replies {100 * s.parse_failure_rate:.1f}%) · decision p50 {s.decision_latency_ms_p50:.0f} ms{cache}"
+        f"(unparsable replies {100 * s.parse_failure_rate:.1f}%){escalated} · decision p50 "
+        f"{s.decision_latency_ms_p50:.0f} ms{cache}"
     )

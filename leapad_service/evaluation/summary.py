@@ -35,6 +35,7 @@ def summarize(results: list[CaseResult]) -> RunSummary:
     decisions = sum(r.decisions for r in scored)
     fallbacks = sum(r.fallbacks for r in scored)
     parse_failures = sum(r.parse_failures for r in scored)
+    escalations = sum(r.escalations for r in scored)
     return RunSummary(
         cases=len(results), scored=len(scored), failed=len(results) - len(scored),
         ds_mean=round(float(ds.mean()), 3), ds_std=round(float(ds.std()), 3),
@@ -45,6 +46,7 @@ def summarize(results: list[CaseResult]) -> RunSummary:
         decisions=decisions, fallbacks=fallbacks, parse_failures=parse_failures,
         fallback_rate=round(fallbacks / decisions, 4) if decisions else 0.0,
         parse_failure_rate=round(parse_failures / decisions, 4) if decisions else 0.0,
+        escalations=escalations, escalation_rate=round(escalations / decisions, 4) if decisions else 0.0,
         decision_latency_ms_p50=round(float(np.median([r.decision_latency_ms_p50 for r in scored])), 4),
     )
 

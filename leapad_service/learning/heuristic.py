@@ -9,6 +9,7 @@ from typing import ClassVar
 import numpy as np
 
 from leapad_service.config import Settings
+from leapad_service.learning.calibration import softmax
 from leapad_service.learning.features import ACTIONS, Vocabulary
 from leapad_service.learning.inference import NumpyHeuristic
 from leapad_service.learning.memory_set import MemorySet, scene_arrays
@@ -49,6 +50,7 @@ class _Member:
     vocab: Vocabulary
     memory: MemorySet
     codes: np.ndarray
+    temperature: float  #: the softmax temperature calibrated on its validation split (1.0 for older checkpoints)
 
 
 class HeuristicAgent:
@@ -85,11 +87,12 @@ class HeuristicAgent:
         key = hs.retrieval_key if hs.retrieval_key != "auto" else config.get("retrieval_key", "auto")
         self.key = resolve_key(key, name)
         self.members: list[_Member] = []
-        for model, vocab, _ in loaded:
+        for model, vocab, meta in loaded:
             memory, _ = MemorySet.from_bank(bank, vocab, filt, size=hs.memory_size, exact_limit=hs.exact_limit,
                                             mode=self.mode, key=self.key)
             net = NumpyHeuristic(model)
-            self.members.append(_Member(net, vocab, memory, _encode_memories(net, memory)))
+            temperature = float(meta.get("metrics", {}).get("calibration", {}).get("temperature", 1.0))
+            self.members.append(_Member(net, vocab, memory, _encode_memories(net, memory), temperature))
         # every member's memory set holds the same samples in the same (content) order: one retrieval serves all
         self.memory = self.members[0].memory
         if any(not np.array_equal(m.memory.ids, self.memory.ids) for m in self.members[1:]):
@@ -123,7 +126,7 @@ class HeuristicAgent:
         action = ACTIONS[int(probs.argmax())]
         decision = Decision(action=action, reasoning=self._explain(scene, hits, attention, probs, action),
                             memories=[int(self.memory.ids[r]) for r in rows], backend="heuristic",
-                            model=self.model_name, scene=scene)
+                            model=self.model_name, scene=scene, confidence=round(float(probs.max()), 4))
         obj = key_object(scene)
         decision.objects = [obj.id] if obj else []
         return decision
@@ -142,8 +145,7 @@ class HeuristicAgent:
         for m in self.members:
             logits, att = m.net.forward(scene_arrays([scene], m.vocab, self.mode), m.codes[rows],
                                         m.memory.decisions[rows], scores)
-            p = np.exp(logits - logits.max())
-            probs += p / p.sum()
+            probs += softmax(logits, m.temperature).reshape(-1)
             attention += att
         return probs / len(self.members), attention / len(self.members)
 

@@ -22,6 +22,7 @@ from pydantic import BaseModel, Field
 from torch import nn
 
 from leapad_service.errors import LeapadError
+from leapad_service.learning.calibration import expected_calibration_error, fit_temperature
 from leapad_service.learning.features import ACTIONS, Vocabulary
 from leapad_service.learning.memory_set import MemorySet
 from leapad_service.learning.model import HeuristicNet
@@ -63,18 +64,37 @@ def _split(cases: np.ndarray, fraction: float, reflected: np.ndarray | None = No
     return val & ~reflected if reflected is not None else val
 
 
-def _accuracy(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
-              shots: int) -> float:
-    """Decision accuracy on ``data``'s ``rows`` with their neighbours, which are rows of ``memory``."""
-    if not len(rows):
-        return float("nan")
+def _logits(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
+            shots: int) -> np.ndarray:
+    """The model's logits on ``data``'s ``rows`` with their neighbours, which are rows of ``memory``."""
     model.eval()
     with torch.inference_mode():
         scene = _tensors({"objects": data.objects[rows], "mask": data.mask[rows], "ego": data.ego[rows],
                           "tokens": data.tokens[rows]})
         mem = _tensors(memory.memory_arrays([neigh[i][:shots] for i in rows], shots))
         logits, _ = model(scene, mem)
-    return float((logits.argmax(-1).numpy() == data.decisions[rows]).mean())
+    return logits.numpy()
+
+
+def _accuracy(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
+              shots: int) -> float:
+    """Decision accuracy on ``data``'s ``rows`` with their neighbours, which are rows of ``memory``."""
+    if not len(rows):
+        return float("nan")
+    return float((_logits(model, data, memory, rows, neigh, shots).argmax(-1) == data.decisions[rows]).mean())
+
+
+def _calibration(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
+                 shots: int) -> dict:
+    """The softmax temperature fitted on the validation rows at the deployed number of shots, with the expected
+    calibration error before and after."""
+    if not len(rows):
+        return {"temperature": 1.0, "val_samples": 0}
+    logits, labels = _logits(model, data, memory, rows, neigh, shots), data.decisions[rows]
+    t = fit_temperature(logits, labels)
+    return {"temperature": t, "val_samples": int(len(rows)), "shots": shots,
+            "ece_before": round(expected_calibration_error(logits, labels), 4),
+            "ece_after": round(expected_calibration_error(logits, labels, t), 4)}
 
 
 def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress=None) -> dict:
@@ -134,6 +154,7 @@ def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress=None) -> dict:
         "train_accuracy": round(_accuracy(model, data, memory, train_rows, neigh, cfg.shots), 4),
         "val_accuracy": {f"{k}_shots": round(_accuracy(model, data, memory, val_rows, neigh, k), 4)
                          for k in range(cfg.shots + 1)},
+        "calibration": _calibration(model, data, memory, val_rows, neigh, cfg.shots),
         "samples": len(data), "train_samples": int(len(train_rows)), "val_samples": int(len(val_rows)),
         "reflection_samples": int(data.reflected.sum()) if data.reflected is not None else 0,
         "decisions": {a.value: int(c) for a, c in zip(ACTIONS, np.bincount(data.decisions, minlength=4))},

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import cast
 
 from leapad_service.config import Settings
 from leapad_service.decision.analytic.agent import AnalyticAgent
@@ -23,11 +24,24 @@ _FACTORIES: dict[str, AgentFactory] = {
 }
 
 
+#: the System I agents the gate stands in front of
+GATED_AGENTS = ("heuristic", "heuristic-lm")
+
+
+def _gated(system1: Agent, settings: Settings) -> Agent:
+    """System I behind the gate to System II, unless the settings switch it off (``--no-gate``)."""
+    if not settings.gate.enabled:
+        return system1
+    from leapad_service.learning.gated import GatedAgent
+
+    return cast(Agent, GatedAgent(system1, settings))
+
+
 def _heuristic(settings: Settings) -> Agent:
     # imported on demand: torch takes seconds to load and most commands never need it
     from leapad_service.learning.heuristic import HeuristicAgent
 
-    return HeuristicAgent(settings)
+    return _gated(HeuristicAgent(settings), settings)
 
 
 def _service(settings: Settings) -> Agent:
@@ -39,7 +53,7 @@ def _service(settings: Settings) -> Agent:
 def _heuristic_lm(settings: Settings) -> Agent:
     from leapad_service.learning.heuristic_llm import LanguageModelHeuristicAgent
 
-    return LanguageModelHeuristicAgent(settings)
+    return _gated(LanguageModelHeuristicAgent(settings), settings)
 
 
 class UnknownAgentError(LeapadError, ValueError):

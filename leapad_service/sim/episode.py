@@ -89,7 +89,8 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
                     latency_ms=round(latency_ms, 4), scene=scene.text if scene else "", scene_data=scene,
                     caption=scene.caption if scene else "", objects=decision.objects, memories=decision.memories,
                     backend=decision.backend, model=decision.model, prompt_id=decision.prompt_id,
-                    fallback=decision.fallback, cache_hit=decision.cache_hit,
+                    fallback=decision.fallback, cache_hit=decision.cache_hit, confidence=decision.confidence,
+                    escalated=decision.escalated, escalation=decision.escalation, proposal=decision.proposal,
                 )
             )
             history.offer(frames[-1])
@@ -129,7 +130,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
         ds=round(scorer.driving_score, 4), rc=round(scorer.rc, 4), is_=round(scorer.infraction_score * 100.0, 4),
         infractions=scorer.infractions, route_length_m=round(route_length, 2),
         sim_time_s=round(world.time() - setup.time, 2), wall_time_s=round(time.perf_counter() - wall0, 3),
-        decisions=len(frames), fallbacks=fallbacks,
+        decisions=len(frames), fallbacks=fallbacks, escalations=sum(1 for f in frames if f.escalated),
         decision_latency_ms_mean=round(float(lat.mean()), 4),
         decision_latency_ms_p50=round(float(np.percentile(lat, 50)), 4),
         decision_latency_ms_p99=round(float(np.percentile(lat, 99)), 4),

@@ -1,0 +1,59 @@
+"""System I behind the gate: its proposal stands unless it breaks a hard constraint of the scene or System I is
+not confident of it; then System II (the Analytic Process, rules or LLM) decides that frame, and the frame
+records that it was escalated and why."""
+
+from __future__ import annotations
+
+from leapad_service.config import Settings
+from leapad_service.decision.analytic.agent import AnalyticAgent
+from leapad_service.decision.gate import check
+from leapad_service.schemas import CaseSpec, Decision, Observation, SceneDescription
+from leapad_service.sim.agent import Agent
+
+
+class GatedAgent:
+    """``system1`` gated by :func:`~leapad_service.decision.gate.check`, with ``system2`` deciding what fails it.
+
+    It takes System I's name, so a gated run reads as that agent's run; the frames say which process decided.
+    """
+
+    native_driver = False
+    perceives = True
+
+    def __init__(self, system1: Agent, settings: Settings, system2: AnalyticAgent | None = None) -> None:
+        self.system1 = system1
+        self.system2 = system2 or AnalyticAgent(settings)
+        self.name = system1.name
+        self._rules, self._gate, self._v_max = settings.analytic.rules, settings.gate, settings.v_max
+
+    def reset(self, case: CaseSpec) -> None:
+        """Reset both processes for a new episode."""
+        self.system1.reset(case)
+        self.system2.reset(case)
+
+    def close(self) -> None:
+        """Close both processes."""
+        self.system1.close()
+        self.system2.close()
+
+    def decide(self, observation: Observation) -> Decision:
+        """System I proposes on the observation; the gate decides who answers."""
+        return self._gated(self.system1.decide(observation))
+
+    def decide_scene(self, scene: SceneDescription) -> Decision:
+        """The same on an already described scene (what the heuristic service receives)."""
+        return self._gated(self.system1.decide_scene(scene))  # type: ignore[attr-defined]
+
+    def _gated(self, proposal: Decision) -> Decision:
+        scene = proposal.scene
+        if scene is None or proposal.fallback:  # nothing to check, or a fallback (the rules) already answered
+            return proposal
+        verdict = check(proposal.action, proposal.confidence, scene, self._rules, self._gate, self._v_max)
+        if not verdict.escalate:
+            return proposal
+        decision = self.system2.decide_scene(scene)
+        reasons = "; ".join(verdict.reasons)
+        decision.reasoning = (f"Escalated to System II ({reasons}); System I had proposed {proposal.action.value}."
+                              f"\n{decision.reasoning}")
+        return decision.model_copy(update={"escalated": True, "escalation": reasons, "proposal": proposal.action,
+                                           "confidence": proposal.confidence, "memories": proposal.memories})

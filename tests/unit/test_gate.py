@@ -1,0 +1,144 @@
+"""The gate between System I and System II: hard constraints veto only actions that keep or gain speed, a
+low calibrated confidence escalates, and the gated agent records who decided and why."""
+
+import numpy as np
+import pytest
+
+from leapad_service.config import GateSettings, RulesSettings, Settings
+from leapad_service.decision.gate import check, speed_after, stopping_distance
+from leapad_service.learning.calibration import expected_calibration_error, fit_temperature, softmax
+from leapad_service.learning.gated import GatedAgent
+from leapad_service.schemas import (
+    Conflict,
+    ConflictKind,
+    CriticalObject,
+    Decision,
+    EgoState,
+    LaneRelation,
+    MetaAction,
+    Motion,
+    ObjectCategory,
+    PathRelation,
+    SceneDescription,
+)
+
+RULES, GATE = RulesSettings(), GateSettings()
+
+
+def scene(*objects, speed=6.0, target=6.0):
+    return SceneDescription(ego=EgoState(speed=speed, target_speed=target), objects=list(objects))
+
+
+def light(distance, state="red"):
+    return CriticalObject(id="tl", category=ObjectCategory.TRAFFIC_LIGHT, lane=LaneRelation.EGO_LANE,
+                          distance=distance, gap=distance, motion=Motion.STOPPED, state=state)
+
+
+def pedestrian(distance, cleared=False):
+    conflict = Conflict(kind=ConflictKind.CROSS, ego_distance=distance, ego_exit=distance + 3,
+                        other_distance=-1.0, other_exit=-0.5 if cleared else 2.0)
+    return CriticalObject(id="p1", category=ObjectCategory.PEDESTRIAN, lane=LaneRelation.CROSSING, distance=distance,
+                          motion=Motion.CROSSING, speed=1.2, path=PathRelation.ON_CROSSING, conflict=conflict)
+
+
+def leader(gap, speed=0.0, ttc=None):
+    return CriticalObject(id="c1", category=ObjectCategory.CAR, lane=LaneRelation.EGO_LANE, distance=gap + 4.5,
+                          gap=gap, motion=Motion.STOPPED if speed == 0 else Motion.RECEDING, speed=speed,
+                          path=PathRelation.LEADER, ttc=ttc)
+
+
+def test_stopping_distance_and_the_speed_an_action_leaves():
+    assert stopping_distance(0.0, RULES) == 0.0
+    assert stopping_distance(5.0, RULES) == pytest.approx(5.0 * 1.0 + 25.0 / 5.0)
+    s = scene(speed=6.0, target=5.0)
+    assert speed_after(MetaAction.AC, s, 8.3) == 6.0  # still faster than the new target 6.0: its speed
+    assert speed_after(MetaAction.AC, scene(speed=3.0, target=5.0), 8.3) == 6.0
+    assert speed_after(MetaAction.STOP, s, 8.3) == 0.0
+
+
+@pytest.mark.parametrize("obj, why", [
+    (light(8.0), "red light tl"),
+    (pedestrian(9.0), "pedestrian p1 on a crossing of my path"),
+    (leader(6.0), "car c1 ahead in my path"),
+])
+def test_a_hard_constraint_within_stopping_distance_escalates_keeping_speed_but_never_slowing(obj, why):
+    s = scene(obj)
+    for pressing in (MetaAction.AC, MetaAction.IDLE):
+        verdict = check(pressing, 0.99, s, RULES, GATE, 8.3)
+        assert verdict.escalate and any(why in r for r in verdict.reasons), verdict
+    for slowing in (MetaAction.DC, MetaAction.STOP):
+        assert not check(slowing, 0.99, s, RULES, GATE, 8.3).escalate
+
+
+def test_constraints_far_enough_away_or_not_binding_pass():
+    assert not check(MetaAction.AC, 0.99, scene(light(60.0)), RULES, GATE, 8.3).escalate
+    assert not check(MetaAction.AC, 0.99, scene(light(8.0, "green")), RULES, GATE, 8.3).escalate
+    assert not check(MetaAction.AC, 0.99, scene(pedestrian(9.0, cleared=True)), RULES, GATE, 8.3).escalate
+    # a leader driving away at the ego's speed needs no more room than the standstill gap
+    assert not check(MetaAction.IDLE, 0.99, scene(leader(12.0, speed=6.0)), RULES, GATE, 8.3).escalate
+    assert not check(MetaAction.AC, 0.99, scene(), RULES, GATE, 8.3).escalate
+
+
+def test_a_short_time_to_collision_escalates():
+    verdict = check(MetaAction.IDLE, 0.99, scene(leader(40.0, speed=4.0, ttc=1.5)), RULES, GATE, 8.3)
+    assert any("time to collision with car c1 1.5 s" in r for r in verdict.reasons)
+
+
+def test_low_confidence_escalates_and_no_distribution_checks_constraints_only():
+    verdict = check(MetaAction.AC, 0.41, scene(), RULES, GATE, 8.3)
+    assert verdict.reasons == ("System I's confidence 0.41 is under 0.6",)
+    assert not check(MetaAction.AC, None, scene(), RULES, GATE, 8.3).escalate
+    assert not check(MetaAction.AC, 0.41, scene(), RULES, GateSettings(min_confidence=0.4), 8.3).escalate
+
+
+class _Proposer:
+    name, native_driver, perceives = "heuristic", False, True
+
+    def __init__(self, decision):
+        self.decision, self.resets, self.closed = decision, 0, False
+
+    def decide(self, observation):
+        return self.decision.model_copy()
+
+    def decide_scene(self, s):
+        return self.decision.model_copy()
+
+    def reset(self, case):
+        self.resets += 1
+
+    def close(self):
+        self.closed = True
+
+
+def test_the_gated_agent_hands_a_failing_proposal_to_the_analytic_process_and_records_why():
+    red = scene(light(8.0))
+    proposal = Decision(action=MetaAction.AC, scene=red, confidence=0.97, memories=[4, 9], backend="heuristic")
+    agent = GatedAgent(_Proposer(proposal), Settings())
+    decision = agent.decide_scene(red)
+    assert decision.escalated and decision.proposal is MetaAction.AC
+    assert decision.action in (MetaAction.DC, MetaAction.STOP)  # the rules stop for the red light
+    assert "red light tl" in decision.escalation and decision.reasoning.startswith("Escalated to System II")
+    assert decision.backend != "heuristic" and decision.memories == [4, 9] and decision.confidence == 0.97
+    assert agent.name == "heuristic"
+
+
+def test_the_gated_agent_passes_a_confident_safe_proposal_and_a_fallback_through():
+    calm = scene()
+    proposal = Decision(action=MetaAction.AC, scene=calm, confidence=0.9, backend="heuristic")
+    agent = GatedAgent(_Proposer(proposal), Settings())
+    assert agent.decide_scene(calm) == proposal
+    fallback = Decision(action=MetaAction.AC, scene=scene(light(8.0)), fallback="unparsable reply", backend="rules")
+    assert not GatedAgent(_Proposer(fallback), Settings()).decide_scene(calm).escalated
+
+
+def test_temperature_scaling_fits_an_overconfident_model():
+    rng = np.random.default_rng(0)
+    labels = rng.integers(0, 4, 2000)
+    logits = rng.normal(size=(2000, 4))
+    logits[np.arange(2000), labels] += 1.0  # right about half the time...
+    logits *= 6.0  # ...but nearly certain every time
+    t = fit_temperature(logits, labels)
+    assert t > 2.0
+    assert expected_calibration_error(logits, labels, t) < expected_calibration_error(logits, labels) / 3
+    assert softmax(np.zeros(4)).tolist() == [0.25] * 4
+    assert fit_temperature(np.zeros((0, 4)), np.zeros(0, dtype=int)) == 1.0
