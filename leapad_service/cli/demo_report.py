@@ -84,8 +84,9 @@ def lift_table(lifts: list[Lift]) -> list[str]:
     return out
 
 
-def plot(rows: list[Row], lifts: list[Lift], path: Path) -> None:
-    """Two panels: DS per agent (± as in the table) and DS before/after reflection per set of routes."""
+def figure(rows: list[Row], lifts: list[Lift]):
+    """Two panels: DS per agent (± as in the table) and DS before/after reflection per set of routes, every bar
+    valued above its error bar, the legend beside the right panel so it covers no bar."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -99,17 +100,33 @@ def plot(rows: list[Row], lifts: list[Lift], path: Path) -> None:
     left.set_ylabel("Driving Score")
     left.set_ylim(0, 110)
     left.set_title("DS per agent, test town", fontsize=9)
-    for xi, r in zip(x, rows):
-        left.text(xi, min(r.ds[0] + r.ds[1], 100) + 2, f"{r.ds[0]:.1f}", ha="center", fontsize=7)
+    _value_labels(left, x, [r.ds for r in rows])
     x = np.arange(len(lifts))
     right.bar(x - 0.2, [v.before[0] for v in lifts], 0.4, yerr=[v.before[1] for v in lifts], capsize=3,
               color="#999999", label="before")
     right.bar(x + 0.2, [v.after[0] for v in lifts], 0.4, yerr=[v.after[1] for v in lifts], capsize=3,
               color="#C44E52", label="after reflection")
+    _value_labels(right, x - 0.2, [v.before for v in lifts])
+    _value_labels(right, x + 0.2, [v.after for v in lifts])
     right.set_xticks(x, [f"{v.label.split(':')[0]} ({v.routes})\nlift {v.delta:+.1f}" for v in lifts], fontsize=8)
+    right.set_ylabel("Driving Score")
     right.set_ylim(0, 110)
     right.set_title("reflection lift (System I, mean ± std over training seeds)", fontsize=9)
-    right.legend(fontsize=7, loc="lower right")
+    right.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     fig.tight_layout()
+    return fig
+
+
+def _value_labels(ax, xs, values: list[tuple[float, float]]) -> None:
+    # above the error bar, kept inside the axes when mean + std passes 100
+    for xi, (mean, std) in zip(xs, values):
+        ax.text(xi, min(mean + std, 100) + 2, f"{mean:.1f}", ha="center", fontsize=7)
+
+
+def plot(rows: list[Row], lifts: list[Lift], path: Path) -> None:
+    """The report's figure (:func:`figure`) as a PNG at ``path``."""
+    import matplotlib.pyplot as plt
+
+    fig = figure(rows, lifts)
     fig.savefig(path)
     plt.close(fig)

@@ -11,8 +11,9 @@ from fastapi import Path as FastAPIPath
 from fastapi.responses import RedirectResponse, Response, StreamingResponse
 
 from leapad_service.chat_format.records import dump_record
+from leapad_service.dashboard.run_index import read_entry
 from leapad_service.dashboard.web import CsrfDep, Ctx, LoginDep, PageError, render
-from leapad_service.evaluation.results import frames_retrieving
+from leapad_service.evaluation.results import frames_path, frames_retrieving
 from leapad_service.memory.bank import SampleFilter, SampleNotFoundError
 from leapad_service.memory.filters import MAX_TEXT, FilterError
 from leapad_service.schemas import MetaAction, SampleSource, SearchHit
@@ -54,9 +55,22 @@ def memory_page(request: Request, ctx: Ctx, login: LoginDep) -> Response:
                   query=query, sources=[s.value for s in SampleSource], decisions=DECISIONS)
 
 
-def _retrieved_by(ctx, sample_id: int) -> list[dict]:
-    return [{"run": str(run.relative_to(ctx.runs_root)), "case": stem, "time": frame["time"]}
-            for run, stem, frame in frames_retrieving(ctx.runs_root, sample_id)]
+def _retrieved_by(ctx, sample_id: int) -> tuple[list[dict], str | None]:
+    """The decisions that used the sample, each with its run's case (None where the run cannot tell), or why
+    they cannot be listed."""
+    try:
+        hits = frames_retrieving(ctx.runs_root, sample_id)
+    except (OSError, ValueError) as exc:  # a frame log cut mid-line, or not text
+        return [], f"a frame log below the runs root is damaged, so the decisions that used it are unknown: {exc}"
+    cases: dict = {}  # run folder -> {frame log name: case}, each results.json read once
+    out = []
+    for run, stem, frame in hits:
+        if run not in cases:
+            doc = read_entry(ctx.runs_root, run).doc
+            cases[run] = {frames_path(run, c.case).stem: c.case for c in doc.cases} if doc else {}
+        out.append({"run": run.relative_to(ctx.runs_root).as_posix(), "case": cases[run].get(stem), "name": stem,
+                    "time": frame["time"]})
+    return out, None
 
 
 @router.get("/memory/{sample_id}")
@@ -66,7 +80,8 @@ def sample_page(ctx: Ctx, login: LoginDep, sample_id: SampleId) -> Response:
         s = ctx.bank.get(sample_id)
     except SampleNotFoundError as exc:
         raise PageError(404, f"no memory sample {sample_id}") from exc
-    return render("sample.html", login, s=s, retrieved=_retrieved_by(ctx, sample_id), decisions=DECISIONS)
+    retrieved, unknown = _retrieved_by(ctx, sample_id)
+    return render("sample.html", login, s=s, retrieved=retrieved, retrieved_unknown=unknown, decisions=DECISIONS)
 
 
 @router.post("/memory/bulk")

@@ -16,6 +16,7 @@ from fastapi.responses import HTMLResponse, RedirectResponse, Response
 from jinja2 import Environment, FileSystemLoader, select_autoescape
 
 from leapad_service.config import Settings
+from leapad_service.dashboard.present import fields
 from leapad_service.dashboard.sessions import Login, LoginThrottle, SessionStore
 from leapad_service.errors import LeapadError
 from leapad_service.jobs.store import JobStore
@@ -25,6 +26,7 @@ COOKIE = "leapad_session"
 LOGIN_COOKIE = "leapad_login_csrf"
 env = Environment(loader=FileSystemLoader(Path(__file__).parent / "templates"),
                   autoescape=select_autoescape(["html"], default=True))
+env.filters["fields"] = fields
 
 
 @dataclass
@@ -42,7 +44,7 @@ class DashboardContext:
     def build(cls, settings: Settings, bank: MemoryBank, jobs: JobStore) -> DashboardContext:
         """The context for these settings."""
         cfg = settings.api
-        return cls(settings=settings, bank=bank, jobs=jobs, runs_root=Path(cfg.runs_dir).resolve(),
+        return cls(settings=settings, bank=bank, jobs=jobs, runs_root=Path(cfg.runs_root).resolve(),
                    sessions=SessionStore(cfg.session_ttl_s),
                    throttle=LoginThrottle(cfg.login_free_attempts, cfg.login_backoff_max_s))
 

@@ -23,7 +23,8 @@ EVIL = "<img src=x onerror=alert(7)>"
 
 def app_for(tmp_path, **api):
     settings = Settings(memory={"url": f"sqlite:///{tmp_path / 'bank.db'}"}, reflection={"queue_path": str(tmp_path / "q.db")},
-                        api={"api_key": KEY, "runs_dir": str(tmp_path / "runs"), "uploads_dir": str(tmp_path / "up"), **api})
+                        api={"api_key": KEY, "runs_dir": str(tmp_path / "runs"), "runs_root": str(tmp_path / "runs"),
+                             "uploads_dir": str(tmp_path / "up"), **api})
     return settings, create_app(settings)
 
 
