@@ -251,6 +251,10 @@ class APISettings(BaseModel):
     session_ttl_s: float = Field(8 * 3600.0, gt=0, description="a dashboard login lasts this long [s]")
     login_free_attempts: int = Field(5, ge=1, description="wrong logins from one client before the back-off")
     login_backoff_max_s: float = Field(300.0, gt=0, description="longest wait the login back-off imposes [s]")
+    trusted_proxies: list[str] = Field(
+        default_factory=list, description="addresses (IPs or CIDR networks, JSON list) whose X-Forwarded-For and "
+                                          "X-Forwarded-Proto the API believes, for the login back-off and the "
+                                          "logs; empty: none, every client is the address it connects from")
     port: int = 8100
 
 

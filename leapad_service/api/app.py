@@ -6,6 +6,7 @@ from pathlib import Path
 
 from fastapi import FastAPI
 from fastapi.exceptions import RequestValidationError
+from uvicorn.middleware.proxy_headers import ProxyHeadersMiddleware
 
 from leapad_service import __version__
 from leapad_service.api.cases import CaseRoots
@@ -19,22 +20,29 @@ from leapad_service.dashboard import DashboardContext, include_dashboard
 from leapad_service.jobs.store import JobStore
 from leapad_service.memory.bank import MemoryBank
 
+#: uvicorn options the API is served with: the app alone decides which proxies to believe (see create_app)
+SERVER_OPTIONS = {"proxy_headers": False}
+
 
 def create_app(settings: Settings) -> FastAPI:
     """The REST API and the dashboard over the configured memory bank, runs folder and case roots.
 
     Request bodies are limited while they stream (chunked ones too): LEAPAD_API__MAX_BODY_BYTES, and
     LEAPAD_API__MAX_UPLOAD_BYTES for case bundles. Runs recorded as running are reconciled on start.
+    X-Forwarded-For is believed only from LEAPAD_API__TRUSTED_PROXIES (none by default); the server must run
+    with its own proxy handling off (:data:`SERVER_OPTIONS`), or uvicorn would believe it from 127.0.0.1.
     """
     cfg = settings.api
     app = FastAPI(title="leapad-service API", version=__version__, docs_url=None, redoc_url=None,
                   max_body_size=cfg.max_body_bytes)
     bank = MemoryBank(settings.memory)
     state = ApiState(settings=settings, bank=bank, jobs=JobStore(bank), cases=CaseRoots(cfg),
-                     runs=RunsService(bank.db, Path(cfg.runs_dir), settings.memory.url))
+                     runs=RunsService(bank.db, Path(cfg.runs_dir), settings))
     state.runs.reconcile()
     app.state.leapad = state
     app.add_middleware(SecurityHeaders)
+    if cfg.trusted_proxies:
+        app.add_middleware(ProxyHeadersMiddleware, trusted_hosts=cfg.trusted_proxies)
     app.add_exception_handler(RequestValidationError, validation_error)
     for part in (health, runs, memory, jobs):
         app.include_router(part.router)

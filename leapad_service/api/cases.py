@@ -1,29 +1,41 @@
 """Cases a client may run: references resolved inside configured roots, and uploaded case bundles.
 
-A reference never leaves the roots (``..``, absolute paths elsewhere and symlinks out are all refused with the
-same message, so a client learns nothing about files outside). An upload is a zip of a ``.sumocfg`` and its
-files: unpacked with every member checked (no absolute paths, no ``..``, no links, a cap on members and on the
-bytes actually written, whatever the headers claim), then every case in it must load with the case loader
-and use only files inside the bundle before it is moved into the uploads folder.
+A reference is a path inside a root: absolute, relative to the API's working directory (the paths the CLI
+takes, ``sumo_scenarios/hazards/...``) or relative to a root. It never leaves the roots (``..``, absolute paths
+elsewhere and symlinks out are all refused with the same message, which names the roots, so a client learns
+nothing about files outside), and neither may any file its .sumocfg names.
+
+An upload is a zip of a ``.sumocfg`` and its files: unpacked with every member checked (no absolute paths, no
+``..``, no links, a cap on members and on the bytes actually written, whatever the headers claim, gzipped
+members counted as they decompress), then every case in it must read and write nothing outside the bundle
+(:func:`leapad_service.sim.case.check_contained`: includes, additional files and DTDs are checked where they
+point before anything parses them, and outputs are refused) and load with the case loader, before it is moved
+into the uploads folder.
 """
 
 from __future__ import annotations
 
+import gzip
 import re
 import shutil
 import stat
 import tempfile
 import zipfile
+import zlib
 from pathlib import Path, PurePosixPath
 
 from leapad_service.config import APISettings
 from leapad_service.errors import LeapadError
 from leapad_service.resources import scenarios_dir
-from leapad_service.sim.case import CaseError, load_case
+from leapad_service.sim.case import CaseError, check_contained, config_files, load_case
+from leapad_service.sim.case_files import OutsideError
 
 #: the bundled benchmark (towns, route sets, hazards) next to the package in a checkout or an image
 BUNDLE_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
 _CHUNK = 1 << 16
+_GZIP_MAGIC = b"\x1f\x8b"
+#: the .sumocfg files of a folder a run names that are checked for files outside the roots
+MAX_FOLDER_CASES = 5_000
 _ABSOLUTE_PATH = re.compile(r"(?<![\w.])/[^\s:,'\"]+")
 
 
@@ -49,18 +61,40 @@ class CaseRoots:
         self.roots = [Path(r).resolve() for r in roots]
 
     def resolve(self, ref: str) -> Path:
-        """The case file or folder ``ref`` names, inside a root; :class:`CaseRefError` otherwise."""
-        candidates = [Path(ref)] if Path(ref).is_absolute() else [root / ref for root in self.roots]
+        """The case file or folder ``ref`` names, inside a root; :class:`CaseRefError` otherwise.
+
+        ``ref`` is absolute, relative to a root, or relative to the working directory (as the CLI takes it);
+        the files its .sumocfg (or those of the folder) name must lie inside the roots too.
+        """
+        given = Path(ref)
+        candidates = [given] if given.is_absolute() else [*(root / ref for root in self.roots), given.absolute()]
         for cand in candidates:
             try:
                 path = cand.resolve()
-            except (OSError, RuntimeError):
+                if not any(path.is_relative_to(root) for root in self.roots):
+                    continue
+                if path.is_dir() or (path.is_file() and path.name.endswith(".sumocfg")):
+                    self._check_inside(path, ref)
+                    return path
+            except (OSError, RuntimeError):  # a name too long, a loop of links: not a case
                 continue
-            if not any(path.is_relative_to(root) for root in self.roots):
+        raise CaseRefError(f"{ref[:200]!r} is not a case (.sumocfg or folder of them) inside the case roots: "
+                           f"{', '.join(map(str, self.roots))} (absolute, relative to a root, or relative to "
+                           "the API's working directory)")
+
+    def _check_inside(self, path: Path, ref: str) -> None:
+        # only files outside are refused here: a config that does not load fails in its run, with SUMO's reason
+        configs = [path] if path.is_file() else sorted(path.rglob("*.sumocfg"))
+        if len(configs) > MAX_FOLDER_CASES:
+            raise CaseRefError(f"{ref[:200]!r} holds more than {MAX_FOLDER_CASES} cases: name a smaller folder")
+        for cfg_file in configs:
+            try:
+                config_files(cfg_file, self.roots)
+            except OutsideError as exc:
+                shown = cfg_file.relative_to(next(r for r in self.roots if cfg_file.is_relative_to(r)))
+                raise CaseRefError(f"case {shown}: {_outside_hidden(str(exc), self.roots)}") from exc
+            except CaseError:
                 continue
-            if path.is_dir() or (path.is_file() and path.name.endswith(".sumocfg")):
-                return path
-        raise CaseRefError(f"{ref[:200]!r} is not a case (.sumocfg or folder of them) inside the case roots")
 
     def accept_bundle(self, archive: Path, name: str, cfg: APISettings) -> list[Path]:
         """Unpack and validate a zip bundle into ``uploads/name``; returns its case files."""
@@ -104,7 +138,7 @@ def unpack(archive: Path, dest: Path, max_bytes: int, max_files: int) -> None:
             raise BundleError(f"the bundle holds {len(infos)} members, more than {max_files}")
         if sum(i.file_size for i in infos) > max_bytes:
             raise BundleError(f"the bundle unpacks to more than {max_bytes} bytes")
-        written = 0
+        written = inflated = 0
         root = dest.resolve()
         for info in infos:
             target = root.joinpath(*_member_parts(info))
@@ -121,8 +155,36 @@ def unpack(archive: Path, dest: Path, max_bytes: int, max_files: int) -> None:
                         if written > max_bytes:  # headers can lie: count what is really written
                             raise BundleError(f"the bundle unpacks to more than {max_bytes} bytes")
                         out.write(chunk)
+                # SUMO (and the checks) read a gzipped file decompressed, whatever it is called: that size counts
+                inflated += _gunzipped_size(target, max_bytes - written - inflated, info.filename)
             except (zipfile.BadZipFile, NotImplementedError, RuntimeError, EOFError, OSError) as exc:
                 raise BundleError(f"cannot unpack {info.filename[:200]!r}: {exc}") from exc
+
+
+def _gunzipped_size(path: Path, budget: int, name: str) -> int:
+    """What a gzipped file decompresses to, streamed, :class:`BundleError` past ``budget``; 0 for other files."""
+    with path.open("rb") as raw:
+        if raw.read(2) != _GZIP_MAGIC:
+            return 0
+        raw.seek(0)
+        size = 0
+        try:
+            with gzip.GzipFile(fileobj=raw) as gz:
+                while chunk := gz.read(_CHUNK):
+                    size += len(chunk)
+                    if size > budget:
+                        raise BundleError(f"the bundle unpacks to more than the allowed bytes ({name[:200]!r} "
+                                          "decompresses past them)")
+        except (gzip.BadGzipFile, EOFError, zlib.error) as exc:
+            raise BundleError(f"{name[:200]!r} is not a valid gzip file: {exc}") from exc
+        return size
+
+
+def _outside_hidden(message: str, roots: list[Path], shown_as: str | None = None) -> str:
+    """A message with the server's own paths out: the roots' by their names, any other absolute path masked."""
+    for root in roots:
+        message = message.replace(str(root), shown_as or root.name)
+    return _ABSOLUTE_PATH.sub("<a path outside the bundle>", message)
 
 
 def validate_bundle(root: Path, name: str) -> list[Path]:
@@ -134,12 +196,10 @@ def validate_bundle(root: Path, name: str) -> list[Path]:
     for cfg_file in configs:
         shown = f"{name}/{cfg_file.relative_to(root)}"
         try:
-            spec = load_case(cfg_file)
+            # first where every file points, with nothing outside opened; then what the loop itself reads
+            check_contained(cfg_file, [root])
+            load_case(cfg_file, roots=[root])
         except CaseError as exc:
             # paths inside the bundle are shown by their bundle name; the server's other paths never
-            message = _ABSOLUTE_PATH.sub("<a path outside the bundle>", str(exc).replace(str(root), name))
-            raise BundleError(f"{shown}: {message}") from exc
-        for used in [spec.net_file, *spec.route_files, *spec.additional_files]:
-            if not Path(used).resolve().is_relative_to(root):
-                raise BundleError(f"{shown} uses a file outside the bundle: every file must be inside it")
+            raise BundleError(f"{shown}: {_outside_hidden(str(exc), [root], name)}") from exc
     return configs

@@ -11,7 +11,7 @@ from leapad_service.schemas import MetaAction, SampleSource
 MAX_LIMIT = 500
 #: a database key: SQLite and PostgreSQL keys are signed 64-bit
 Key = Annotated[int, Field(ge=1, le=2**63 - 1)]
-#: a case reference: a path relative to a case root, or an absolute path inside one
+#: a case reference: absolute inside a case root, relative to one, or relative to the API's working directory
 CaseRef = Annotated[str, Field(min_length=1, max_length=1024, pattern=r"^[^\x00-\x1f]+$")]
 #: agent names are short identifiers (the registry's names)
 AgentName = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")]
@@ -54,6 +54,7 @@ class RunInfo(BaseModel):
     total: int
     summary: dict | None = None
     note: str | None = None
+    damaged: str | None = Field(None, description="what is wrong with the run's results file, if it is damaged")
 
 
 class IdsRequest(BaseModel):

@@ -4,6 +4,10 @@ Each run is its own process group (``start_new_session``), so stopping it reache
 ``api_runs`` table keeps kind, agent, cases, pid and status, so an API that restarts still knows its runs: on
 start it reconciles every run recorded as running (a process that is gone becomes finished or failed by what
 its results say), and a run that is still alive can still be stopped.
+
+A run works in its own folder (its working directory is ``runs_dir/<id>``), so anything a case might still
+write by a relative name lands there; the settings' relative paths (the bank, its index and queue, models,
+the LLM cache) are handed to it made absolute, so they mean what they mean to the API.
 """
 
 from __future__ import annotations
@@ -21,9 +25,10 @@ from pathlib import Path
 from sqlalchemy import func, select
 
 from leapad_service.api.models import RunInfo, RunRequest
+from leapad_service.config import Settings
 from leapad_service.errors import LeapadError
-from leapad_service.evaluation.results import ResultsFileError, read_run
-from leapad_service.memory.db import BankDatabase
+from leapad_service.evaluation.results import FramesFileError, ResultsFileError, read_frames, read_run
+from leapad_service.memory.db import BankDatabase, absolute_url
 from leapad_service.memory.models import RunRow
 
 log = logging.getLogger(__name__)
@@ -31,6 +36,29 @@ log = logging.getLogger(__name__)
 
 class RunNotFoundError(LeapadError, KeyError):
     """No run with that id."""
+
+
+class RunFilesError(LeapadError, ValueError):
+    """A run's results or frame log is damaged; the message says which file and what is wrong."""
+
+
+def run_environment(settings: Settings, environ: dict[str, str] | None = None) -> dict[str, str]:
+    """The environment of a run's process: this one's, with the settings' relative paths made absolute.
+
+    A run works in its own folder, so ``sqlite:///memory/leapad.db`` would name another bank there. A
+    relative path that names nothing (a model on a hub, say) is passed as it is.
+    """
+    env = dict(os.environ if environ is None else environ)
+    env["LEAPAD_MEMORY__URL"] = absolute_url(settings.memory.url)
+    paths = {"LEAPAD_MEMORY__INDEX_PATH": settings.memory.index_path,
+             "LEAPAD_MEMORY__EMBEDDINGS__PATH": settings.memory.embeddings.path,
+             "LEAPAD_HEURISTIC__MODEL": settings.heuristic.model,
+             "LEAPAD_REFLECTION__QUEUE_PATH": settings.reflection.queue_path,
+             "LEAPAD_ANALYTIC__LLM__CACHE_DIR": settings.analytic.llm.cache_dir}
+    for name, value in paths.items():
+        if value and not Path(value).is_absolute() and Path(value).exists():
+            env[name] = str(Path(value).resolve())
+    return env
 
 
 def _group_members(pgid: int) -> list[int]:
@@ -72,11 +100,12 @@ def _is_our_process(pid: int, out_dir: Path) -> bool:
 class RunsService:
     """Starts, tracks, stops and reconciles runs."""
 
-    def __init__(self, db: BankDatabase, runs_dir: Path, memory_url: str, stop_grace_s: float = 10.0) -> None:
+    def __init__(self, db: BankDatabase, runs_dir: Path, settings: Settings, stop_grace_s: float = 10.0) -> None:
         self.db = db
         self.dir = runs_dir.resolve()
         self.dir.mkdir(parents=True, exist_ok=True)
-        self.memory_url = memory_url
+        self.env = run_environment(settings)
+        self.memory_url = self.env["LEAPAD_MEMORY__URL"]
         self.stop_grace_s = stop_grace_s
         self.host = socket.gethostname()
         self._procs: dict[str, subprocess.Popen] = {}
@@ -101,7 +130,7 @@ class RunsService:
         agent = req.agent if req.kind == "eval" else "analytic"
         with (out / "run.log").open("wb") as log_file:  # the child keeps its own descriptor
             proc = subprocess.Popen(self.command(run_id, req, cases), stdout=log_file, stderr=subprocess.STDOUT,
-                                    stdin=subprocess.DEVNULL, start_new_session=True)
+                                    stdin=subprocess.DEVNULL, start_new_session=True, cwd=out, env=self.env)
         self._procs[run_id] = proc
         with self.db.session() as s:
             s.add(RunRow(id=run_id, kind=req.kind, agent=agent, status="running", total=len(cases),
@@ -122,14 +151,33 @@ class RunsService:
             for key, value in values.items():
                 setattr(row, key, value)
 
-    def _progress(self, run_id: str) -> tuple[int, dict | None]:
+    def _shown(self, run_id: str, exc: Exception) -> str:
+        # the run's own files by their names, not by where the server keeps them
+        return str(exc).replace(f"{self.dir / run_id}/", "").replace(str(self.dir), "runs")
+
+    def results(self, run_id: str) -> list[dict]:
+        """The run's per-case results as JSON (none yet: empty); :class:`RunFilesError` when damaged."""
         try:
             doc = read_run(self.dir / run_id)
-        except ResultsFileError:
-            return 0, None
+        except ResultsFileError as exc:
+            raise RunFilesError(f"run {run_id}: its results are damaged: {self._shown(run_id, exc)}") from exc
+        return [c.model_dump(mode="json", by_alias=True) for c in doc.cases] if doc else []
+
+    def frames(self, run_id: str, case: str) -> list[dict]:
+        """One case's recorded decisions (none: empty); :class:`RunFilesError` when its frame log is damaged."""
+        try:
+            return read_frames(self.dir / run_id, case)
+        except FramesFileError as exc:
+            raise RunFilesError(f"run {run_id}: {self._shown(run_id, exc)}") from exc
+
+    def _progress(self, run_id: str) -> tuple[int, dict | None, str | None]:
+        try:
+            doc = read_run(self.dir / run_id)
+        except ResultsFileError as exc:
+            return 0, None, f"results.json is damaged: {self._shown(run_id, exc)}"
         if doc is None:
-            return 0, None
-        return len(doc.cases), doc.summary.model_dump(mode="json") if doc.summary else None
+            return 0, None, None
+        return len(doc.cases), doc.summary.model_dump(mode="json") if doc.summary else None, None
 
     def _settle(self, row: RunRow) -> RunRow:
         """Bring a running row up to date with its process."""
@@ -146,7 +194,7 @@ class RunsService:
             return self._row(row.id)
         if row.host != self.host or (row.pid and _is_our_process(row.pid, self.dir / row.id)):
             return row  # alive (or on another host): still running
-        done, _ = self._progress(row.id)
+        done, _, _ = self._progress(row.id)
         status = "finished" if done >= row.total else "failed"
         self._set(row.id, status=status, note="ended while the API was not watching it")
         return self._row(row.id)
@@ -154,9 +202,9 @@ class RunsService:
     def info(self, run_id: str) -> RunInfo:
         """A run's state and progress; :class:`RunNotFoundError` if unknown."""
         row = self._settle(self._row(run_id))
-        done, summary = self._progress(run_id)
+        done, summary, damaged = self._progress(run_id)
         return RunInfo(id=row.id, kind=row.kind, agent=row.agent, status=row.status, done=done, total=row.total,
-                       summary=summary, note=row.note)
+                       summary=summary, note=row.note, damaged=damaged)
 
     def list(self, offset: int, limit: int) -> tuple[list[RunInfo], int]:
         """A page of runs, newest first, and how many there are."""

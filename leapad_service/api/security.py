@@ -1,13 +1,19 @@
-"""API keys, security headers and validation errors that never echo a huge input."""
+"""API keys, security headers, validation errors that never echo a huge input, and the routes' own input checks
+(text that is not Unicode, query parameters an endpoint does not take)."""
 
 from __future__ import annotations
 
 import hmac
+import json
 import math
+from collections.abc import Callable, Coroutine
+from typing import Any
 
-from fastapi import Request
+from fastapi import HTTPException, Request
+from fastapi.dependencies.models import Dependant
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import JSONResponse
+from fastapi.responses import JSONResponse, Response
+from fastapi.routing import APIRoute
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 #: no inline script anywhere; the dashboard's only script is a static file
@@ -66,3 +72,76 @@ async def validation_error(_request: Request, exc: RequestValidationError) -> JS
     if len(errors) > MAX_ERRORS:
         detail.append({"msg": f"... and {len(errors) - MAX_ERRORS} more errors"})
     return JSONResponse({"detail": detail}, status_code=422)
+
+
+def lone_surrogate(value: object, where: str = "body") -> str | None:
+    """Where in a decoded JSON value a string (or key) holds a lone UTF-16 surrogate, None if nowhere.
+
+    JSON may spell one (``"\\ud800"``) and Python decodes it, but it is not Unicode text: nothing can store or
+    send it as UTF-8.
+    """
+    if isinstance(value, str):
+        try:
+            value.encode("utf-8")
+        except UnicodeEncodeError:
+            return where
+        return None
+    if isinstance(value, dict):
+        for key, item in value.items():
+            found = lone_surrogate(key, f"{where} key") or lone_surrogate(item, f"{where}.{str(key)[:40]}")
+            if found:
+                return found
+    elif isinstance(value, list):
+        for n, item in enumerate(value):
+            if found := lone_surrogate(item, f"{where}[{n}]"):
+                return found
+    return None
+
+
+def refuse_lone_surrogates(value: object, where: str = "body") -> None:
+    """422 when :func:`lone_surrogate` finds one in ``value``."""
+    if (found := lone_surrogate(value, where)) is not None:
+        raise HTTPException(422, f"{found[:MAX_ECHO]} holds a lone UTF-16 surrogate (\\ud800-\\udfff): "
+                                 "not Unicode text")
+
+
+class UnicodeJSONRequest(Request):
+    """A request whose JSON body is refused (422) when it holds text that is not Unicode."""
+
+    async def json(self) -> Any:
+        """The decoded body, checked once."""
+        if not hasattr(self, "_json"):
+            data = json.loads(await self.body())
+            refuse_lone_surrogates(data)
+            self._json = data
+        return self._json
+
+
+def _query_names(dependant: Dependant) -> set[str]:
+    """The query parameters a route takes, its dependencies' included."""
+    names = {p.alias for p in dependant.query_params}
+    for sub in dependant.dependencies:
+        names |= _query_names(sub)
+    return names
+
+
+class CheckedRoute(APIRoute):
+    """An API route that refuses query parameters it does not take and JSON text that is not Unicode (422).
+
+    A filter the endpoint would ignore (``?since=...`` on a list) must not pass for one that was applied.
+    """
+
+    def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
+        """The route's handler behind the two checks."""
+        handler = super().get_route_handler()
+        taken = _query_names(self.dependant)
+
+        async def checked(request: Request) -> Response:
+            unknown = sorted(set(request.query_params) - taken)
+            if unknown:
+                allowed = ", ".join(sorted(taken)) or "none"
+                raise HTTPException(422, f"unknown query parameter {_short(', '.join(unknown))}: this endpoint "
+                                         f"takes {allowed}")
+            return await handler(UnicodeJSONRequest(request.scope, request.receive))
+
+        return checked

@@ -279,7 +279,7 @@ def serve_cmd(
         return run_worker(settings)
     s = settings.services
     if service is Service.api:
-        from leapad_service.api.app import create_app
+        from leapad_service.api.app import SERVER_OPTIONS, create_app
         from leapad_service.memory.db import BankFileError
 
         bind, bound_port = host or s.host, port or settings.api.port
@@ -290,7 +290,8 @@ def serve_cmd(
         for line in api_banner(settings, f"http://{bind}:{bound_port}"):
             typer.echo(line, err=line.startswith("WARNING"))
         # log_config=None: uvicorn's records go through the package's logging set-up (text or JSON lines)
-        return uvicorn.run(asgi, host=bind, port=bound_port, log_config=None, access_log=settings.access_log)
+        return uvicorn.run(asgi, host=bind, port=bound_port, log_config=None, access_log=settings.access_log,
+                           **SERVER_OPTIONS)
     export_overrides(model=model, memory=memory)
     default_port = {Service.scene: s.scene_port, Service.heuristic: s.heuristic_port,
                     Service.analytic: s.analytic_port}[service]

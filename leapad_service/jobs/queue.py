@@ -1,8 +1,10 @@
 """Reflection jobs on huey: SQLite storage by default (durable on one machine), Redis by configuration.
 
-The queue carries only job ids; the jobs table (``jobs.store``) is the record of truth. A job is idempotent:
-its corrected samples carry dedup keys, and a job already done is skipped, so a job delivered twice (or run
-again after its worker was killed, see :func:`recover`) adds its samples once.
+The queue carries only job ids; the jobs table (``jobs.store``) is the record of truth, attempts included.
+A delivery runs only after it claims an attempt there (:meth:`JobStore.start`), so a job delivered twice runs
+once per attempt and never more than ``retries + 1`` times; :func:`recover` queues only the jobs that have no
+message on the queue. A job is idempotent besides: its corrected samples carry dedup keys, so a job run again
+after its worker was killed adds its samples once.
 """
 
 from __future__ import annotations
@@ -76,9 +78,8 @@ def _without_secrets(model: BaseModel, dumped: dict) -> dict:
 
 
 def _reflect_task(job_id: str, settings_json: str, task=None) -> dict:
-    settings = Settings(**json.loads(settings_json))
-    final = task is None or not task.retries
-    return run_job(job_id, settings, final_attempt=final)
+    # huey's own retry count is per message; the jobs table counts the attempts of the job
+    return run_job(job_id, Settings(**json.loads(settings_json)))
 
 
 def reflect(event: ReflectionEvent, settings: Settings):
@@ -94,13 +95,21 @@ def reflect(event: ReflectionEvent, settings: Settings):
     return hindsight(event, settings.analytic.rules, 1.0 / settings.decision_hz, settings.v_max)
 
 
-def run_job(job_id: str, settings: Settings, final_attempt: bool = True) -> dict:
-    """One attempt of a job, within the configured time limit; records success or failure in the jobs table."""
+def run_job(job_id: str, settings: Settings) -> dict:
+    """One attempt of a job, within the configured time limit; records success or failure in the jobs table.
+
+    A failed attempt with attempts left raises, so the queue retries it after ``retry_delay_s``; the last one
+    records the job as failed and returns.
+    """
     bank = MemoryBank(settings.memory)
     store = JobStore(bank)
-    event = store.start(job_id)
-    if event is None:
-        return {"skipped": "unknown or already done"}
+    attempts = settings.reflection.retries + 1
+    claimed = store.start(job_id, attempts)
+    if claimed is None:
+        bank.close()
+        return {"skipped": "unknown, done, running elsewhere or out of attempts"}
+    event, attempt = claimed
+    final = attempt >= attempts
     pool = ThreadPoolExecutor(max_workers=1)
     try:
         corrections = pool.submit(reflect, event, settings).result(timeout=settings.reflection.time_limit_s)
@@ -110,12 +119,13 @@ def run_job(job_id: str, settings: Settings, final_attempt: bool = True) -> dict
                   "corrections": len(corrections)}
         store.finish(job_id, result)
         return result
-    except FutureTimeout:
-        store.fail(job_id, f"time limit of {settings.reflection.time_limit_s} s exceeded", final_attempt)
-        raise
     except Exception as exc:
-        store.fail(job_id, "".join(traceback.format_exception_only(type(exc), exc)).strip(), final_attempt)
-        raise
+        error = (f"time limit of {settings.reflection.time_limit_s} s exceeded" if isinstance(exc, FutureTimeout)
+                 else "".join(traceback.format_exception_only(type(exc), exc)).strip())
+        store.fail(job_id, error, final)
+        if not final:
+            raise
+        return {"failed": error, "attempts": attempt}
     finally:
         pool.shutdown(wait=False)
         bank.close()
@@ -135,11 +145,21 @@ def enqueue(events: Iterable[ReflectionEvent], settings: Settings, bank: MemoryB
     return ids
 
 
+def queued_job_ids(settings: Settings) -> set[str]:
+    """The jobs that have a message on the queue, waiting or scheduled for a retry."""
+    huey, _ = get_queue(settings)
+    return {str(t.args[0]) for t in [*huey.pending(), *huey.scheduled()] if t.name == "reflect" and t.args}
+
+
 def recover(settings: Settings, bank: MemoryBank) -> int:
-    """Queue again every job that is queued or was interrupted while running (e.g. its worker was killed)."""
+    """Queue every job that is unfinished in the table but has no message on the queue (its worker was killed
+    while running it, or its message was lost); returns how many. Jobs already on the queue are left alone."""
     _, task = get_queue(settings)
     payload = public_settings(settings)
-    ids = JobStore(bank).unfinished()
+    store = JobStore(bank)
+    on_queue = queued_job_ids(settings)
+    ids = [j for j in store.unfinished()
+           if j not in on_queue and store.requeue(j, settings.reflection.retries + 1)]
     for job_id in ids:
         task(job_id, payload)
     return len(ids)

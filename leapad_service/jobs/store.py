@@ -43,14 +43,24 @@ class JobStore:
                                    status=JobStatus.QUEUED.value, event=event.model_dump(mode="json")))
         return job_id, True
 
-    def start(self, job_id: str) -> ReflectionEvent | None:
-        """Mark an attempt; None if the job is unknown or already done (a duplicate delivery)."""
+    def start(self, job_id: str, max_attempts: int) -> tuple[ReflectionEvent, int] | None:
+        """Begin an attempt of a queued job with attempts left; returns its event and the attempt's number.
+
+        None for a delivery that must not run: the job is unknown, done, failed for good, running under
+        another delivery, or has used its ``max_attempts``. The check and the claim are one UPDATE, so two
+        deliveries of a job never both start an attempt.
+        """
         with self.db.session() as s:
-            row = s.get(ReflectionJobRow, job_id)
-            if row is None or row.status == JobStatus.DONE.value:
+            claimed = s.execute(update(ReflectionJobRow).where(
+                ReflectionJobRow.id == job_id, ReflectionJobRow.status == JobStatus.QUEUED.value,
+                ReflectionJobRow.attempts < max_attempts,
+            ).values(status=JobStatus.RUNNING.value, attempts=ReflectionJobRow.attempts + 1,
+                     updated_at=datetime.now(UTC)))
+            if not claimed.rowcount:  # type: ignore[attr-defined]  # a CursorResult for an UPDATE
                 return None
-            row.status, row.attempts = JobStatus.RUNNING.value, row.attempts + 1
-            return ReflectionEvent.model_validate(row.event)
+            row = s.get(ReflectionJobRow, job_id)
+            assert row is not None  # just claimed in this transaction
+            return ReflectionEvent.model_validate(row.event), row.attempts
 
     def finish(self, job_id: str, result: dict) -> None:
         """The job succeeded."""
@@ -86,6 +96,19 @@ class JobStore:
         with self.db.session() as s:
             return list(s.scalars(select(ReflectionJobRow.id).where(
                 ReflectionJobRow.status.in_([JobStatus.QUEUED.value, JobStatus.RUNNING.value]))))
+
+    def requeue(self, job_id: str, max_attempts: int) -> bool:
+        """Make an interrupted job queued again; one that used its last attempt fails instead. Whether it may run."""
+        with self.db.session() as s:
+            row = s.get(ReflectionJobRow, job_id)
+            if row is None or row.status not in (JobStatus.QUEUED.value, JobStatus.RUNNING.value):
+                return False
+            if row.attempts >= max_attempts:
+                row.status = JobStatus.FAILED.value
+                row.error = row.error or f"interrupted on its last attempt ({row.attempts} of {max_attempts})"
+                return False
+            row.status = JobStatus.QUEUED.value
+            return True
 
     def counts(self) -> dict[str, int]:
         """Jobs per status."""

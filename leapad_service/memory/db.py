@@ -3,7 +3,9 @@ revision counter, and the change log the search index follows.
 
 A SQLite file that exists but is empty, is not a SQLite database or fails ``PRAGMA quick_check`` is refused
 with :class:`BankFileError` instead of being treated as a new bank: the samples it held must not silently
-disappear behind a fresh schema.
+disappear behind a fresh schema. The file is found from the URL as SQLAlchemy reads it, whatever the driver
+spelling (``sqlite:///``, ``sqlite+pysqlite:///``, ...), so no spelling skips the check. Opened without
+``upgrade`` (``leapad db check``), the database is read-only: a check never writes, not even to a missing file.
 """
 
 from __future__ import annotations
@@ -15,13 +17,13 @@ from contextlib import contextmanager
 from pathlib import Path
 from urllib.parse import quote
 
-from sqlalchemy import Engine, create_engine, event, func, select, text
+from sqlalchemy import Engine, create_engine, event, func, make_url, select, text
 from sqlalchemy.dialects.postgresql import Insert as PgInsert
 from sqlalchemy.dialects.postgresql import insert as pg_insert
 from sqlalchemy.dialects.sqlite import Insert as SqliteInsert
 from sqlalchemy.dialects.sqlite import insert as sqlite_insert
 from sqlalchemy.engine.interfaces import DBAPIConnection
-from sqlalchemy.exc import DatabaseError
+from sqlalchemy.exc import ArgumentError, DatabaseError
 from sqlalchemy.orm import Session, sessionmaker
 from sqlalchemy.pool import ConnectionPoolEntry
 
@@ -35,10 +37,25 @@ class BankFileError(LeapadError, RuntimeError):
 
 
 def sqlite_path(url: str) -> Path | None:
-    """The file of a file-backed SQLite URL (None for other databases and in-memory SQLite)."""
-    if url.startswith("sqlite:///") and ":memory:" not in url:
-        return Path(url.removeprefix("sqlite:///"))
-    return None
+    """The file of a file-backed SQLite URL, any driver spelling (None for other databases and in-memory SQLite)."""
+    try:
+        parsed = make_url(url)
+    except ArgumentError:
+        return None
+    database = parsed.database or ""
+    if parsed.get_backend_name() != "sqlite" or not database or ":memory:" in database or "mode=memory" in database:
+        return None
+    if database.startswith("file:"):  # a SQLite URI (?uri=true): its path, without the URI's own options
+        database = database.removeprefix("file:").split("?", 1)[0]
+    return Path(database)
+
+
+def absolute_url(url: str) -> str:
+    """``url`` with a relative SQLite file made absolute (other URLs unchanged), for a process elsewhere."""
+    path = sqlite_path(url)
+    if path is None or path.is_absolute() or make_url(url).database != str(path):
+        return url
+    return make_url(url).set(database=str(path.absolute())).render_as_string(hide_password=False)
 
 
 def check_sqlite_file(path: Path) -> None:
@@ -80,6 +97,12 @@ def _sqlite_pragmas(engine: Engine) -> None:
         cur.close()
 
 
+def _read_only_engine(path: Path) -> Engine:
+    # mode=ro: SQLite itself refuses every write, so checking a bank can never change it
+    uri = f"file:{quote(str(path.absolute()))}?mode=ro"
+    return create_engine("sqlite://", creator=lambda: sqlite3.connect(uri, uri=True, check_same_thread=False))
+
+
 class BankDatabase:
     """The engine and sessions of one bank, its key/value facts and its change log."""
 
@@ -89,10 +112,16 @@ class BankDatabase:
         if self.file is not None:
             if check:
                 check_sqlite_file(self.file)
-            self.file.parent.mkdir(parents=True, exist_ok=True)
-        self.engine = create_engine(url)
-        if self.engine.dialect.name == "sqlite":
-            _sqlite_pragmas(self.engine)
+            if upgrade:
+                self.file.parent.mkdir(parents=True, exist_ok=True)
+            elif not self.file.is_file():
+                raise BankFileError(f"no memory bank at {self.file}: nothing to check (opening the bank creates it)")
+        if self.file is not None and not upgrade:
+            self.engine = _read_only_engine(self.file)
+        else:
+            self.engine = create_engine(url)
+            if self.engine.dialect.name == "sqlite":
+                _sqlite_pragmas(self.engine)
         self._sessions = sessionmaker(self.engine, expire_on_commit=False)
         try:
             if check and self.engine.dialect.name == "sqlite":

@@ -49,6 +49,10 @@ class CaseError(LeapadError, ValueError):
     """A case that cannot be run; the message says what to fix."""
 
 
+class OutsideError(CaseError):
+    """A case that names a file outside the folders it is confined to."""
+
+
 def confine(path: Path, roots: Sequence[Path] | None, what: str, written: str) -> Path:
     """``path`` resolved; with ``roots``, :class:`CaseError` unless it lies inside one of them.
 
@@ -63,7 +67,7 @@ def confine(path: Path, roots: Sequence[Path] | None, what: str, written: str) -
     if roots is None:
         return resolved
     if "$" in written or not any(resolved.is_relative_to(root) for root in roots):
-        raise CaseError(f"{what} '{written[:200]}' is outside the case's folder: every file a case names must "
+        raise OutsideError(f"{what} '{written[:200]}' is outside the case's folder: every file a case names must "
                         "be inside it (no absolute paths elsewhere, no '..' out of it, no links out, no '$')")
     return resolved
 
@@ -137,6 +141,9 @@ class _Collector:
     def no_dtd(self, *_args: object) -> None:
         raise self.fail("declares a DTD (<!DOCTYPE>): SUMO's files need none, and entities are not read")
 
+    def no_entity(self, *_args: object) -> int:
+        raise self.fail("refers to an external entity: entities are not read")
+
 
 def _parse(path: Path, what: str, depth: int, max_bytes: int) -> Iterator[ET.Element]:
     """The elements at ``depth`` of one file, each complete when it is yielded (1: the root, 2: the top level)."""
@@ -147,7 +154,7 @@ def _parse(path: Path, what: str, depth: int, max_bytes: int) -> Iterator[ET.Ele
     # text arrives chunk by chunk and is dropped; comments and PIs arrive whole: each one proves progress
     parser.CharacterDataHandler = parser.CommentHandler = parser.ProcessingInstructionHandler = collector.seen
     parser.StartDoctypeDeclHandler = parser.EntityDeclHandler = collector.no_dtd
-    parser.ExternalEntityRefHandler = collector.no_dtd
+    parser.ExternalEntityRefHandler = collector.no_entity
     parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
     read = since = 0
     try:

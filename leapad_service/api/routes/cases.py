@@ -12,8 +12,9 @@ from starlette.concurrency import run_in_threadpool
 from leapad_service.api.cases import BUNDLE_NAME, BundleError, BundleExistsError
 from leapad_service.api.deps import ApiKeyDep, CasesDep, SettingsDep
 from leapad_service.api.models import CaseUpload
+from leapad_service.api.security import CheckedRoute
 
-router = APIRouter(prefix="/v1/cases", tags=["cases"])
+router = APIRouter(prefix="/v1/cases", tags=["cases"], route_class=CheckedRoute)
 
 
 @router.post("", response_model=CaseUpload, status_code=201, dependencies=[ApiKeyDep],

@@ -7,8 +7,9 @@ from fastapi.responses import PlainTextResponse
 
 from leapad_service import __version__
 from leapad_service.api.deps import BankDep, JobsDep, ReadKeyDep, RunsDep
+from leapad_service.api.security import CheckedRoute
 
-router = APIRouter(tags=["health"])
+router = APIRouter(tags=["health"], route_class=CheckedRoute)
 
 
 @router.get("/health")

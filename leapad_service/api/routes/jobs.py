@@ -8,9 +8,10 @@ from fastapi import APIRouter, HTTPException, Path, Query
 
 from leapad_service.api.deps import JobsDep, Limit, Offset, ReadKeyDep
 from leapad_service.api.models import Page
+from leapad_service.api.security import CheckedRoute
 from leapad_service.jobs.store import JobStatus
 
-router = APIRouter(prefix="/v1/jobs", tags=["jobs"], dependencies=[ReadKeyDep])
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"], dependencies=[ReadKeyDep], route_class=CheckedRoute)
 JobId = Annotated[str, Path(min_length=1, max_length=40)]
 
 

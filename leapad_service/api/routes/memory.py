@@ -11,12 +11,13 @@ from starlette.concurrency import run_in_threadpool
 
 from leapad_service.api.deps import ApiKeyDep, BankDep, Limit, Offset, ReadKeyDep, SampleId
 from leapad_service.api.models import ChangedResponse, EditRequest, IdsRequest, ImportResponse, Page, SearchRequest
+from leapad_service.api.security import CheckedRoute, refuse_lone_surrogates
 from leapad_service.chat_format.records import ImportFormatError, dump_record, parse_jsonl
 from leapad_service.memory.bank import SampleFilter, SampleNotFoundError
 from leapad_service.memory.filters import MAX_TEXT, MAX_TOWN, FilterError
 from leapad_service.schemas import MemorySample, MemorySampleIn, MetaAction, SampleSource, SearchHit
 
-router = APIRouter(tags=["memory"])
+router = APIRouter(tags=["memory"], route_class=CheckedRoute)
 Withdrawn = Literal["exclude", "include", "only"]
 Town = Annotated[str | None, Query(max_length=MAX_TOWN)]
 Text = Annotated[str | None, Query(max_length=MAX_TEXT)]
@@ -128,6 +129,8 @@ def _import(bank, text: str) -> ImportResponse:
         samples = list(parse_jsonl(text))
     except ImportFormatError as exc:
         raise HTTPException(422, f"nothing imported: {str(exc)[:500]}") from exc
+    for n, sample in enumerate(samples, 1):
+        refuse_lone_surrogates(sample.model_dump(mode="python"), f"nothing imported: record {n}")
     _, added = bank.add_counted(samples)
     bank.flush()
     return ImportResponse(read=len(samples), added=added)

@@ -9,10 +9,10 @@ from fastapi import APIRouter, HTTPException, Query
 from leapad_service.api.cases import CaseRefError
 from leapad_service.api.deps import ApiKeyDep, CasesDep, Limit, Offset, ReadKeyDep, RunId, RunsDep
 from leapad_service.api.models import Page, RunInfo, RunRequest
-from leapad_service.api.runs import RunNotFoundError
-from leapad_service.evaluation.results import ResultsFileError, read_frames, read_run
+from leapad_service.api.runs import RunFilesError, RunNotFoundError
+from leapad_service.api.security import CheckedRoute
 
-router = APIRouter(prefix="/v1/runs", tags=["runs"])
+router = APIRouter(prefix="/v1/runs", tags=["runs"], route_class=CheckedRoute)
 
 
 def _info(runs, run_id: str) -> RunInfo:
@@ -58,22 +58,24 @@ def stop_run(runs: RunsDep, run_id: RunId) -> RunInfo:
 
 @router.get("/{run_id}/results", response_model=Page, dependencies=[ReadKeyDep])
 def run_results(runs: RunsDep, run_id: RunId, offset: Offset = 0, limit: Limit = 50) -> Page:
-    """A page of the run's per-case results."""
+    """A page of the run's per-case results (409 with what is wrong when its results file is damaged)."""
     _info(runs, run_id)
     try:
-        doc = read_run(runs.dir / run_id)
-    except ResultsFileError as exc:
-        raise HTTPException(409, f"run {run_id} has no readable results") from exc
-    cases = [c.model_dump(mode="json", by_alias=True) for c in doc.cases] if doc else []
+        cases = runs.results(run_id)
+    except RunFilesError as exc:
+        raise HTTPException(409, str(exc)) from exc
     return Page(items=cases[offset:offset + limit], total=len(cases), offset=offset, limit=limit)
 
 
 @router.get("/{run_id}/frames", response_model=Page, dependencies=[ReadKeyDep])
 def run_frames(runs: RunsDep, run_id: RunId, case: Annotated[str, Query(min_length=1, max_length=1024)],
                offset: Offset = 0, limit: Limit = 100) -> Page:
-    """A page of one case's recorded decisions."""
+    """A page of one case's recorded decisions (409 with what is wrong when its frame log is damaged)."""
     info = _info(runs, run_id)
-    frames = read_frames(runs.dir / info.id, case)
+    try:
+        frames = runs.frames(info.id, case)
+    except RunFilesError as exc:
+        raise HTTPException(409, str(exc)) from exc
     if not frames:
         raise HTTPException(404, f"no frames for case {case[:200]} in run {run_id}")
     return Page(items=frames[offset:offset + limit], total=len(frames), offset=offset, limit=limit)
