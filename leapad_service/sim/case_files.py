@@ -41,8 +41,8 @@ MAX_INCLUDE_DEPTH = 8
 MAX_LIST_FILES = 256
 _CHUNK = 1 << 16
 _GZIP_MAGIC = b"\x1f\x8b"
-#: an element's rough footprint besides its attributes, so ten thousand empty children count too
-_NODE_BYTES = 64
+#: an element's rough footprint in memory besides its attributes (object, attribute dict, list slot)
+_NODE_BYTES = 256
 
 
 class CaseError(LeapadError, ValueError):
