@@ -13,7 +13,7 @@ from dataclasses import dataclass
 CHAR_W = 6.5
 LINE_H = 13
 LABEL_CHARS = 28
-TITLE_H = 30
+TITLE_H = 44  # the title, then the category axis' name as the head of the label column
 AXIS_H = 44
 BREAKS = " /-_:,."
 
@@ -106,7 +106,7 @@ def bar_chart(labels: list[str], values: list[float], title: str, value_label: s
     ticks = nice_ticks(max([top or 0.0, *values]), integer)
     wrapped = [tuple(wrap_label(str(label))) for label in labels]
     printed = [format_value(v, integer) for v in values]
-    left = 30 + CHAR_W * max([len(line) for lines in wrapped for line in lines] or [1])
+    left = 14 + CHAR_W * max([len(line) for lines in wrapped for line in lines] + [len(category_label)])
     plot_width = width - left - 14 - CHAR_W * max([len(p) for p in printed] or [1])
     bars, y = [], float(TITLE_H)
     for label, lines, v, text in zip(labels, wrapped, values, printed):

@@ -1,17 +1,21 @@
 """The admin dashboard in a real browser: Playwright driving Debian's Chromium against the API on loopback."""
 
 import json
+import re
 import shutil
 import time
 from pathlib import Path
+from urllib.parse import quote
 
 import pytest
+from events import an_event_for_api
 from test_services import Server
 
 from leapad_service.api.app import create_app
 from leapad_service.config import Settings
 from leapad_service.evaluation.evaluate import evaluate
 from leapad_service.evaluation.results import ResultsStore, RunHeader, frames_path
+from leapad_service.jobs.store import JobStore
 from leapad_service.memory.bank import MemoryBank, SampleFilter
 from leapad_service.schemas import CaseResult, Frame, MemorySampleIn
 
@@ -21,6 +25,8 @@ pytestmark = [pytest.mark.sumo,
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 KEY = "dash-key"
+#: what a Python dict or list printed into a page looks like
+REPR = re.compile(r"\{'[^']*': |\['[^']*'(, |\])")
 CAPTIONS = ["car, ego lane, 5-10m", "red traffic light, ego lane, 20-40m", "pedestrian, crossing, 5-10m",
             "no critical objects", "stop sign, ego lane, 0-5m", "bus, left lane, 10-20m"]
 
@@ -29,12 +35,22 @@ CAPTIONS = ["car, ego lane, 5-10m", "red traffic light, ego lane, 20-40m", "pede
 def site(constructed_cases, tmp_path_factory):
     root = tmp_path_factory.mktemp("dashboard")
     settings = Settings(memory={"url": f"sqlite:///{root / 'bank.db'}"}, reflection={"queue_path": str(root / "q.db")},
-                        api={"api_key": KEY, "runs_dir": str(root / "runs"), "uploads_dir": str(root / "uploads")})
+                        api={"api_key": KEY, "runs_dir": str(root / "runs" / "api"), "runs_root": str(root / "runs"),
+                             "uploads_dir": str(root / "uploads")})
     bank = MemoryBank(settings.memory)
-    bank.add([MemorySampleIn(scene_text=f"Critical objects:\n- {c}", caption=c, reasoning=f"reason {i}",
-                             decision=["AC", "STOP", "STOP", "AC", "STOP", "IDLE"][i % 6], town=f"town{i % 2}")
-              for i, c in enumerate(CAPTIONS * 10)])
+    ids = bank.add([MemorySampleIn(scene_text=f"Critical objects:\n- {c}", caption=c, reasoning=f"reason {i}",
+                                   decision=["AC", "STOP", "STOP", "AC", "STOP", "IDLE"][i % 6], town=f"town{i % 2}")
+                    for i, c in enumerate(CAPTIONS * 10)])
+    # as `leapad eval --out runs/run1` and the demo (runs/demo/AGENT) leave them, one after the other
     evaluate([str(constructed_cases["red_light"])], "analytic", root / "runs" / "run1", settings, progress=False)
+    evaluate([str(constructed_cases["red_light"])], "always-ac", root / "runs" / "demo" / "always-ac", settings,
+             progress=False)
+    whole = (root / "runs" / "run1" / "results.json").read_bytes()
+    (root / "runs" / "damaged").mkdir()
+    (root / "runs" / "damaged" / "results.json").write_bytes(whole[: len(whole) // 2])
+    jobs = JobStore(bank)
+    job, _ = jobs.submit(an_event_for_api())
+    jobs.finish(job, {"samples": ids[:2], "key_frame": 3.5, "corrections": 2})
     with Server(create_app(settings)) as server:
         from playwright.sync_api import sync_playwright
 
@@ -129,6 +145,95 @@ def test_a_run_page_shows_its_timeline_and_replay(site):
     page.goto(f"{url}/admin/charts")
     assert page.locator("svg").count() == 3
     assert bank.count(SampleFilter()) == 60
+
+
+def _image_widths(page):
+    """The natural width of every <img> once each has loaded or failed (0: a broken image)."""
+    deadline = time.time() + 30
+    while True:
+        widths = page.locator("img").evaluate_all("imgs => imgs.map(i => i.complete ? i.naturalWidth : -1)")
+        if -1 not in widths or time.time() > deadline:
+            return widths
+        time.sleep(0.2)
+
+
+def test_every_page_renders_without_a_broken_image_or_a_python_repr(site):
+    url, browser, bank, root, cases = site
+    page = logged_in(browser, url)
+    case = quote(str(cases["red_light"]), safe="")
+    sample = next(bank.iter_samples()).id
+    job = JobStore(bank).list()[0].id
+    pages = {"memory": "/admin/memory", "sample": f"/admin/memory/{sample}", "runs": "/admin/runs",
+             "run": "/admin/runs/run1", "timeline": f"/admin/runs/run1?case={case}",
+             "always-ac": f"/admin/runs/demo/always-ac?case={case}", "damaged": "/admin/runs/damaged",
+             "jobs": "/admin/jobs", "job": f"/admin/jobs/{job}", "charts": "/admin/charts"}
+    for name, path in pages.items():
+        assert page.goto(url + path).status == 200, name
+        widths = _image_widths(page)
+        assert all(w > 0 for w in widths), (name, widths)
+        text = page.locator("main").inner_text()
+        assert not REPR.search(text), (name, REPR.search(text))
+        assert "None" not in [c.strip() for c in page.locator("td, dd").all_inner_texts()], name
+        page.screenshot(path=str(root / f"page-{name}.png"), full_page=True)
+    assert page.goto(f"{url}/admin/runs/run1?case={case}") and len(_image_widths(page)) == 1  # the replay
+
+
+def test_the_runs_page_lists_every_results_folder_and_says_what_it_cannot_show(site):
+    url, browser, *_ = site
+    page = logged_in(browser, url)
+    page.goto(f"{url}/admin/runs")
+    assert {"run1", "demo/always-ac", "damaged"} == set(page.locator("#runs td:first-child a").all_inner_texts())
+    assert "results.json is damaged" in page.locator("#runs td.damaged").inner_text()
+    page.click("text=demo/always-ac")
+    page.locator("#cases a").first.click()
+    assert page.locator("#timeline tr").count() > 20
+    assert page.locator("img").count() == 0
+    assert "no bird's-eye replay" in page.locator("#no-replay").inner_text()
+    page.goto(f"{url}/admin/runs/damaged")
+    assert "results.json is damaged" in page.locator("#damaged").inner_text()
+    assert page.goto(f"{url}/admin/runs/..%2F..%2Fbank.db").status == 404
+
+
+def _svg_texts(locator):
+    return locator.evaluate_all("ts => ts.map(t => t.textContent)")  # SVG text has no innerText
+
+
+def test_charts_label_their_axes_count_in_integers_and_show_whole_labels_apart(site):
+    url, browser, _, root, _ = site
+    page = logged_in(browser, url)
+    page.goto(f"{url}/admin/charts")
+    charts = page.locator("svg.chart")
+    assert charts.count() == 3
+    for i in range(3):
+        chart = charts.nth(i)
+        axes = _svg_texts(chart.locator("text.axis"))
+        assert len(axes) == 2 and all(t.strip() for t in axes)
+        left_of_plot = float(chart.locator("line").last.get_attribute("x1"))
+        boxes = chart.locator("text.label").evaluate_all(
+            "ts => ts.map(t => { const b = t.getBBox(); return [b.x, b.y, b.width, b.height]; })")
+        assert boxes and all(x >= 0 and x + w <= left_of_plot for x, _, w, _ in boxes)
+        assert all(y + h <= next_y for (_, y, _, h), (_, next_y, _, _) in zip(boxes, boxes[1:]))
+        width = float(chart.get_attribute("width"))
+        every = chart.locator("text").evaluate_all("ts => ts.map(t => { const b = t.getBBox(); return [b.x, b.width]; })")
+        assert all(0 <= x and x + w <= width for x, w in every)  # nothing cut at the chart's edges
+    assert set(_svg_texts(charts.nth(0).locator("text.label"))) == {"run1", "demo/always-ac"}
+    assert set(_svg_texts(charts.nth(2).locator("text.label"))) == {"AC", "STOP", "IDLE"}
+    counts = [t for i in (1, 2) for t in _svg_texts(charts.nth(i).locator("text.value, text.tick"))]
+    assert counts and all(re.fullmatch(r"\d+", c) for c in counts), counts
+    page.screenshot(path=str(root / "charts.png"), full_page=True)
+
+
+def test_a_job_result_reads_as_a_definition_list(site):
+    url, browser, bank, *_ = site
+    page = logged_in(browser, url)
+    used = [s.id for s in bank.iter_samples()][:2]
+    for where in ("/admin/jobs", f"/admin/jobs/{JobStore(bank).list()[0].id}"):
+        page.goto(url + where)
+        result = page.locator("dl.fields").last
+        assert result.locator("dt").all_inner_texts() == ["samples", "key frame", "corrections"]
+        assert result.locator("dd").all_inner_texts()[1:] == ["3.5", "2"]
+        hrefs = result.locator("a").evaluate_all("links => links.map(a => a.getAttribute('href'))")
+        assert hrefs == [f"/admin/memory/{i}" for i in used]
 
 
 def test_memory_links_come_from_the_decisions_memories_field(site):

@@ -43,9 +43,10 @@ def test_bars_have_room_for_their_whole_labels_and_never_overlap():
     labels = ["experiments/reflection/train0/round1-after-reflection-in-sample", "sumo", "demo/always-ac"]
     chart = bar_chart(labels, [40.0, 100.0, 35.2], "DS per run", "Driving Score", "run", top=100.0)
     assert chart.value_label and chart.category_label
+    assert chart.left - 6 - CHAR_W * len("run") >= 0 and chart.bars[0].y >= chart.top  # its name heads the labels
     for bar, label in zip(chart.bars, labels):
         assert "".join(bar.lines).replace(" ", "") == label.replace(" ", "") and bar.label == label
-        assert bar.label_x - CHAR_W * max(len(line) for line in bar.lines) >= 20  # clear of the axis title
+        assert bar.label_x - CHAR_W * max(len(line) for line in bar.lines) >= 0
     for above, below in zip(chart.bars, chart.bars[1:]):
         assert above.y + above.thickness <= below.y
         # an 11 px line reaches about 9 px above its baseline and 3 px below
