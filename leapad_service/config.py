@@ -183,6 +183,11 @@ class HeuristicSettings(BaseModel):
     retrieval_key: Literal["auto", "caption", "scene"] = Field(
         "auto", description="what memories are retrieved by: the caption F_c, the scene text D, or auto (D for the "
                             "learned scene encoder, F_c otherwise)")
+    memory_mix: bool = Field(True, description="mix the decisions of the memories closest to the scene (by the "
+                                               "model's own encoding) into the model's distribution, with the "
+                                               "weights calibrated at training; close corrections decide")
+    correction_weight: float = Field(0.75, ge=0, le=1, description="the least share of a decision a close "
+                                                                   "reflection correction gets in that mix")
     lm_device: str = Field("auto", description="heuristic-lm: auto (a GPU where there is one) | cpu | cuda")
     lm_threads: int = Field(1, ge=0, le=256, description="heuristic-lm on the CPU: torch threads per process (0: torch's "
                                                  "default, one per core). 1 suits a small model with an episode "

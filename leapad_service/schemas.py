@@ -158,6 +158,10 @@ class Decision(BaseModel):
     escalated: bool = Field(False, description="the gate handed this frame to System II, which decided it")
     escalation: str | None = Field(None, description="why the gate escalated (the failed checks, '; '-joined)")
     proposal: MetaAction | None = Field(None, description="escalated frames: the action System I had proposed")
+    memory_shares: dict[int, float] = Field(default_factory=dict, description="System I: the memories that took "
+                                            "part in the decision (id -> their share of its distribution)")
+    model_action: MetaAction | None = Field(None, description="System I: what the model alone would have chosen, "
+                                            "where its memories changed the decision")
 
 
 class InfractionType(StrEnum):
@@ -236,6 +240,8 @@ class Frame(BaseModel):
     escalated: bool = False
     escalation: str | None = None
     proposal: MetaAction | None = None
+    memory_shares: dict[int, float] = Field(default_factory=dict)
+    model_action: MetaAction | None = None
 
 
 class SampleSource(StrEnum):

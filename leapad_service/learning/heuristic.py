@@ -12,6 +12,7 @@ from leapad_service.config import Settings
 from leapad_service.learning.calibration import softmax
 from leapad_service.learning.features import ACTIONS, Vocabulary
 from leapad_service.learning.inference import NumpyHeuristic
+from leapad_service.learning.memory_mix import MixConfig, mix, unit_rows
 from leapad_service.learning.memory_set import MemorySet, scene_arrays
 from leapad_service.learning.retrieval import EmbeddingCache, resolve_key, scene_key
 from leapad_service.learning.train import CheckpointError, load_checkpoint
@@ -99,6 +100,14 @@ class HeuristicAgent:
             raise CheckpointError(f"{self.model_path}: the members' memory sets differ")
         self.encoder = bank.encoder
         bank.close()
+        mixing = self.meta.get("metrics", {}).get("memory_mix", {})
+        self.mix = MixConfig(close=float(mixing.get("close", MixConfig.close)),
+                             weight=float(mixing.get("weight", 0.0)) if hs.memory_mix else 0.0,
+                             correction_weight=hs.correction_weight if hs.memory_mix else 0.0)
+        #: the first member's encodings of the memories, unit length: closeness as the model sees it
+        self.units = unit_rows(self.members[0].codes)
+        self.corrected = self.memory.reflected if self.memory.reflected is not None \
+            else np.zeros(len(self.memory), dtype=bool)
         self.shots = hs.shots
         self.scenes = SceneBuilder(settings.perception)
         self._embed = EmbeddingCache(self.encoder)
@@ -122,14 +131,39 @@ class HeuristicAgent:
         members' action probabilities (and attention, for the explanation)."""
         hits = self.retrieve(scene)
         rows = [r for r, _ in hits]
-        probs, attention = self.probabilities(scene, hits)
-        action = ACTIONS[int(probs.argmax())]
-        decision = Decision(action=action, reasoning=self._explain(scene, hits, attention, probs, action),
+        p_model, attention = self.probabilities(scene, hits)
+        close = self.closest(scene)
+        mixed = mix(p_model, self.memory.decisions[close[0]], close[1], self.corrected[close[0]], self.mix)
+        probs = mixed.probs
+        action, alone = ACTIONS[int(probs.argmax())], ACTIONS[int(p_model.argmax())]
+        shares = {int(self.memory.ids[r]): round(float(w), 4) for r, w in zip(close[0], mixed.shares) if w > 0}
+        decision = Decision(action=action, reasoning=self._explain(scene, hits, attention, probs, action, shares),
                             memories=[int(self.memory.ids[r]) for r in rows], backend="heuristic",
-                            model=self.model_name, scene=scene, confidence=round(float(probs.max()), 4))
+                            model=self.model_name, scene=scene, confidence=round(float(probs.max()), 4),
+                            memory_shares=shares, model_action=alone if alone is not action else None)
         obj = key_object(scene)
         decision.objects = [obj.id] if obj else []
         return decision
+
+    def closest(self, scene: SceneDescription) -> tuple[np.ndarray, np.ndarray]:
+        """(rows, cosines) of the ``shots`` memories closest to ``scene`` by the model's own encoding of the
+        structured scenes, most similar first (none at 0 shots or with the mix off)."""
+        k = min(self.shots, len(self.memory))
+        if k == 0 or (self.mix.weight <= 0 and self.mix.correction_weight <= 0):
+            return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.float32)
+        m = self.members[0]
+        query = unit_rows(m.net.encode(**scene_arrays([scene], m.vocab, self.mode)))[0]
+        sims = self.units @ query
+        top = np.argpartition(-sims, k - 1)[:k] if k < len(sims) else np.arange(len(sims))
+        top = top[np.argsort(-sims[top], kind="stable")]
+        if self.corrected.any():
+            # corrections are few among many look-alikes: the closest one always takes part in the vote,
+            # where equally close ordinary memories would otherwise fill the k places
+            fixes = np.flatnonzero(self.corrected)
+            best = int(fixes[np.argmax(sims[fixes])])
+            if best not in top:
+                top = np.append(top, best)
+        return top, sims[top]
 
     def retrieve(self, scene: SceneDescription) -> list[tuple[int, float]]:
         """The top-k memories for ``scene``: (row in the memory set, similarity)."""
@@ -149,7 +183,8 @@ class HeuristicAgent:
             attention += att
         return probs / len(self.members), attention / len(self.members)
 
-    def _explain(self, scene: SceneDescription, hits, attention: np.ndarray, probs: np.ndarray, action) -> str:
+    def _explain(self, scene: SceneDescription, hits, attention: np.ndarray, probs: np.ndarray, action,
+                 shares: dict[int, float]) -> str:
         lines = []
         obj = key_object(scene)
         if obj is not None:
@@ -165,6 +200,9 @@ class HeuristicAgent:
             )
         if not hits:
             lines.append("No memories retrieved: deciding from the scene alone.")
+        if shares:
+            lines.append("Close memories in the decision: " + ", ".join(f"#{i} (share {w:.2f})"
+                                                                          for i, w in shares.items()) + ".")
         lines.append(f"Ego speed {scene.ego.speed:.1f} m/s, target {scene.ego.target_speed:.1f} m/s. "
                      f"Decision {action.value} (confidence {probs.max():.2f}).")
         return "\n".join(lines)

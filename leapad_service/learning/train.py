@@ -22,8 +22,9 @@ from pydantic import BaseModel, Field
 from torch import nn
 
 from leapad_service.errors import LeapadError
-from leapad_service.learning.calibration import expected_calibration_error, fit_temperature
+from leapad_service.learning.calibration import expected_calibration_error, fit_temperature, softmax
 from leapad_service.learning.features import ACTIONS, Vocabulary
+from leapad_service.learning.memory_mix import MixConfig, calibrate, unit_rows
 from leapad_service.learning.memory_set import MemorySet
 from leapad_service.learning.model import HeuristicNet
 from leapad_service.memory.bank import MemoryBank, SampleFilter
@@ -82,6 +83,34 @@ def _accuracy(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.
     if not len(rows):
         return float("nan")
     return float((_logits(model, data, memory, rows, neigh, shots).argmax(-1) == data.decisions[rows]).mean())
+
+
+def encodings(model: HeuristicNet, data: MemorySet, batch: int = 2048) -> np.ndarray:
+    """The model's unit-length encodings of every scene of ``data`` (what the memory mix measures closeness by)."""
+    model.eval()
+    parts = []
+    with torch.inference_mode():
+        for i in range(0, len(data), batch):
+            scene = _tensors({"objects": data.objects[i:i + batch], "mask": data.mask[i:i + batch],
+                              "ego": data.ego[i:i + batch], "tokens": data.tokens[i:i + batch]})
+            parts.append(model.encode(scene).numpy())
+    return unit_rows(np.concatenate(parts)) if parts else np.zeros((0, model.hidden), dtype=np.float32)
+
+
+def _memory_mix(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
+                shots: int, temperature: float) -> dict:
+    """The memory mix calibrated on the validation rows: their nearest training memories by the model's own
+    encodings (never of their own case), mixed with the model's calibrated distribution at ``shots``."""
+    k = max(shots, 1)
+    if not len(rows) or len(memory) < k:
+        return {"close": MixConfig().close, "weight": 0.0, "correction_weight": MixConfig().correction_weight,
+                "val_samples": 0}
+    p_model = softmax(_logits(model, data, memory, rows, neigh, shots), temperature)
+    sims = encodings(model, data.subset(rows)) @ encodings(model, memory).T
+    sims[data.cases[rows][:, None] == memory.cases[None, :]] = -np.inf
+    top = np.argsort(-sims, axis=1)[:, :k]
+    _, report = calibrate(p_model, memory.decisions[top], np.take_along_axis(sims, top, 1), data.decisions[rows])
+    return report
 
 
 def _calibration(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
@@ -154,7 +183,8 @@ def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress=None) -> dict:
         "train_accuracy": round(_accuracy(model, data, memory, train_rows, neigh, cfg.shots), 4),
         "val_accuracy": {f"{k}_shots": round(_accuracy(model, data, memory, val_rows, neigh, k), 4)
                          for k in range(cfg.shots + 1)},
-        "calibration": _calibration(model, data, memory, val_rows, neigh, cfg.shots),
+        "calibration": (calibration := _calibration(model, data, memory, val_rows, neigh, cfg.shots)),
+        "memory_mix": _memory_mix(model, data, memory, val_rows, neigh, cfg.shots, calibration["temperature"]),
         "samples": len(data), "train_samples": int(len(train_rows)), "val_samples": int(len(val_rows)),
         "reflection_samples": int(data.reflected.sum()) if data.reflected is not None else 0,
         "decisions": {a.value: int(c) for a, c in zip(ACTIONS, np.bincount(data.decisions, minlength=4))},

@@ -91,6 +91,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
                     backend=decision.backend, model=decision.model, prompt_id=decision.prompt_id,
                     fallback=decision.fallback, cache_hit=decision.cache_hit, confidence=decision.confidence,
                     escalated=decision.escalated, escalation=decision.escalation, proposal=decision.proposal,
+                    memory_shares=decision.memory_shares, model_action=decision.model_action,
                 )
             )
             history.offer(frames[-1])

@@ -28,6 +28,6 @@ def test_eval_gui_without_a_display_fails_at_once_with_what_to_do(monkeypatch, t
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     result = CliRunner().invoke(app, ["eval", "sumo_scenarios/hazards", "--gui", "--out", str(tmp_path / "o")])
     assert result.exit_code == 2
-    assert "DISPLAY is not set" in result.output and "xvfb-run" in result.output
+    assert "DISPLAY is not set" in result.output and "a virtual display" in result.output
     assert "leapad replay" in result.output
     assert not (tmp_path / "o").exists()
