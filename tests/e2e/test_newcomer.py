@@ -1,5 +1,5 @@
 """A newcomer's first hour: an agent that cannot be built fails the run once, the default bank says where it
-is, and the README's reference table and usage line match the command."""
+is, and the manual's reference table and usage line (docs/agents.md) match the command."""
 
 import re
 import subprocess
@@ -41,12 +41,13 @@ def test_the_default_bank_is_announced_when_created_and_ignored_by_git(tmp_path)
     assert "/memory/" in (ROOT / ".gitignore").read_text().splitlines()
 
 
-def test_readme_reference_agents_table_and_usage_line():
-    readme = (ROOT / "README.md").read_text()
-    section = readme.split("### Reference agents", 1)[1].split("\n\n", 2)[1]  # the table: no blank line inside
+def test_docs_reference_agents_table_and_usage_line():
+    page = (ROOT / "docs" / "agents.md").read_text()
+    section = page.split("## Reference agents", 1)[1].split("\n\n", 2)[1]  # the table: no blank line inside
     rows = re.findall(r"^\| `([\w-]+)` \|", section, flags=re.M)
     assert rows == ["sumo", "always-ac", "idle", "analytic", "heuristic", "heuristic-lm", "service"]
     assert sorted(rows) == agent_names()
-    usage = next(line for line in readme.splitlines() if line.startswith("leapad eval CASES..."))
+    usage = next(line for line in page.splitlines() if line.startswith("leapad eval CASES..."))
     assert "[--out DIR]" in usage and "[--agent NAME]" in usage
-    assert ".venv/bin/leapad" in readme and "source .venv/bin/activate" in readme
+    for text in ((ROOT / "docs" / "getting-started.md").read_text(), (ROOT / "README.md").read_text()):
+        assert ".venv/bin/leapad" in text and "source .venv/bin/activate" in text
