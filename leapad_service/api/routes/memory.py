@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from typing import Annotated, Literal
 
 from fastapi import APIRouter, HTTPException, Query, Request
@@ -11,7 +12,7 @@ from starlette.concurrency import run_in_threadpool
 
 from leapad_service.api.deps import ApiKeyDep, BankDep, Limit, Offset, ReadKeyDep, SampleId
 from leapad_service.api.models import ChangedResponse, EditRequest, IdsRequest, ImportResponse, Page, SearchRequest
-from leapad_service.api.security import CheckedRoute, refuse_lone_surrogates
+from leapad_service.api.security import CheckedRoute, lone_surrogate, refuse_lone_surrogates
 from leapad_service.chat_format.records import ImportFormatError, dump_record, parse_jsonl
 from leapad_service.memory.bank import SampleFilter, SampleNotFoundError
 from leapad_service.memory.filters import MAX_TEXT, MAX_TOWN, FilterError
@@ -129,8 +130,22 @@ def _import(bank, text: str) -> ImportResponse:
         samples = list(parse_jsonl(text))
     except ImportFormatError as exc:
         raise HTTPException(422, f"nothing imported: {str(exc)[:500]}") from exc
+    except UnicodeEncodeError as exc:  # the chat format hashes its text: a lone surrogate stops it there
+        raise HTTPException(422, f"nothing imported: {_surrogate_line(text)} holds a lone UTF-16 surrogate "
+                                 "(\\ud800-\\udfff): not Unicode text") from exc
     for n, sample in enumerate(samples, 1):
         refuse_lone_surrogates(sample.model_dump(mode="python"), f"nothing imported: record {n}")
     _, added = bank.add_counted(samples)
     bank.flush()
     return ImportResponse(read=len(samples), added=added)
+
+
+def _surrogate_line(text: str) -> str:
+    """Which line of an import holds a lone surrogate (the first)."""
+    for n, line in enumerate(text.split("\n"), start=1):
+        try:
+            if line.strip() and lone_surrogate(json.loads(line)):
+                return f"line {n}"
+        except ValueError:
+            continue
+    return "a line"
