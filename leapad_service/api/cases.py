@@ -144,11 +144,11 @@ def unpack(archive: Path, dest: Path, max_bytes: int, max_files: int) -> None:
             target = root.joinpath(*_member_parts(info))
             if not target.resolve().is_relative_to(root):
                 raise BundleError(f"unsafe path in the bundle: {info.filename[:200]!r}")
-            if info.is_dir():
-                target.mkdir(parents=True, exist_ok=True)
-                continue
-            target.parent.mkdir(parents=True, exist_ok=True)
             try:
+                if info.is_dir():
+                    target.mkdir(parents=True, exist_ok=True)
+                    continue
+                target.parent.mkdir(parents=True, exist_ok=True)
                 with zf.open(info) as src, target.open("wb") as out:
                     while chunk := src.read(_CHUNK):
                         written += len(chunk)
@@ -158,7 +158,8 @@ def unpack(archive: Path, dest: Path, max_bytes: int, max_files: int) -> None:
                 # SUMO (and the checks) read a gzipped file decompressed, whatever it is called: that size counts
                 inflated += _gunzipped_size(target, max_bytes - written - inflated, info.filename)
             except (zipfile.BadZipFile, NotImplementedError, RuntimeError, EOFError, OSError) as exc:
-                raise BundleError(f"cannot unpack {info.filename[:200]!r}: {exc}") from exc
+                # OSError: a name too long, a member that is a file and a folder, a full disk
+                raise BundleError(f"cannot unpack {info.filename[:200]!r}: {_outside_hidden(str(exc), [root])}") from exc
 
 
 def _gunzipped_size(path: Path, budget: int, name: str) -> int:

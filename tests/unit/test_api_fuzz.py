@@ -1,17 +1,21 @@
 """Fuzzing of the REST API: no input may cause a 5xx.
 
 Schemathesis generates requests from the API's own OpenAPI schema; on top of that every body endpoint gets
-non-finite numbers, hostile strings and chunked (streamed, no Content-Length) bodies.
+non-finite numbers, hostile strings and chunked (streamed, no Content-Length) bodies, and the case upload gets
+bundles made of the hostile-case corpus (``tests/hostile.py``) with generated members added.
 """
 
+import itertools
 import json
 import tempfile
 from pathlib import Path
 
+import hostile
 import pytest
 import schemathesis
 from fastapi.testclient import TestClient
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from leapad_service.api.app import create_app
 from leapad_service.config import Settings
@@ -66,3 +70,29 @@ def test_non_finite_hostile_and_chunked_bodies_get_4xx(chunked):
         for path in ("/v1/memory", "/v1/jobs"):
             r = client.get(path, params={"text": text, "town": text, "run_id": text}, headers=KEY)
             assert r.status_code < 500, f"{path} {text[:40]!r}: {r.status_code} {r.text[:200]}"
+
+
+OUTSIDE = str(_TMP / "outside")
+PROBES = [hostile.valid, lambda: hostile.config_outputs(OUTSIDE), lambda: hostile.additional_output(OUTSIDE),
+          lambda: hostile.device_output(OUTSIDE), lambda: hostile.include_outside("/etc/passwd"),
+          lambda: hostile.additional_outside("../../x.add.xml"), hostile.expanded_name, hostile.include_fanout,
+          hostile.external_dtd, hostile.entity_bomb, lambda: hostile.gzip_bomb_config(200_000)]
+MEMBERS = st.sampled_from(["city/case.sumocfg", "city/routes.rou.xml", "city/net.net.xml", "city/x.add.xml",
+                           "city/inc0.xml", "city/routes.dtd", "city/" + "n" * 300, "city", "city/case.sumocfg/x",
+                           "other/b.sumocfg", "city/\u2028.xml"])
+XML = st.sampled_from([b"", b"<", b"<routes>", b"<routes/>", b"\x1f\x8b\x08\x00garbage", b"<?xml version='2.0'?><a/>",
+                       b'<routes><include href="/dev/zero"/></routes>', b'<additional><e1Detector file="/tmp/e1"/></additional>',
+                       b'<configuration><net-file value="/etc/hostname"/></configuration>',
+                       b"<configuration><route-files value=\"" + b"a," * 300 + b"\"/></configuration>",
+                       b'<a b="\xff\xfe"/>', "<a>\ud7ff\u2028</a>".encode()])
+_names = itertools.count()
+
+
+@given(probe=st.sampled_from(PROBES), extra=st.dictionaries(MEMBERS, st.one_of(XML, st.binary(max_size=64)), max_size=3))
+@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+def test_no_case_bundle_causes_a_server_error(probe, extra):
+    files = {**probe(), **extra}
+    r = TestClient(APP).post("/v1/cases", params={"name": f"fuzz{next(_names)}"}, content=hostile.zipped(files),
+                             headers=KEY)
+    assert r.status_code < 500, f"{sorted(files)}: {r.status_code} {r.text[:300]}"
+    assert not Path(OUTSIDE).exists()
