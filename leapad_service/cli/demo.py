@@ -197,8 +197,7 @@ class Demo:
         selected = set(routes)
         todo = []
         for seed in sorted(events):
-            for ev in sorted(events[seed], key=lambda e: (e.case_id, e.infraction.time, e.infraction.type.value,
-                                                          e.infraction.other_id or "")):
+            for ev in sorted(events[seed], key=lambda e: e.sort_key):
                 if ev.case in selected:
                     ev.run_id, ev.town = f"demo-heuristic-seed{seed}", town_of(ev.case)
                     todo.append(ev)

@@ -296,7 +296,7 @@ def _reflection_chain(k, out, bank, all_cases, roots, workers, rounds, threshold
             for ev in events:
                 ev.run_id, ev.town = f"reflection-train{k}-round{round_no}", town_of(ev.case)
             with EmbeddedWorker(s) as consumer:
-                enqueue(sorted(events, key=lambda e: (e.case_id, e.infraction.time)), s, bank)
+                enqueue(sorted(events, key=lambda e: e.sort_key), s, bank)
                 consumer.drain(JobStore(bank))
         return {r.case: r.ds for r in store.ordered()}
 

@@ -12,6 +12,8 @@ from pydantic import BaseModel
 from leapad_service.chat_format.prompt import SYSTEM_PROMPT, ReplyFormatError, parse_reply
 from leapad_service.config import RulesSettings, Settings
 from leapad_service.decision.analytic.llm import LLMError
+from leapad_service.learning.ending_hindsight import ending_hindsight
+from leapad_service.learning.ending_hindsight import future_lines as ending_future_lines
 from leapad_service.learning.hindsight import (
     describe_other,
     find_object,
@@ -69,6 +71,8 @@ def hindsight(event: ReflectionEvent, cfg: RulesSettings, decision_period_s: flo
     need get the AC or IDLE the scene allowed.
     """
     inf = event.infraction
+    if inf is None:  # blocked or timed out: the simulation's future says where waiting was needless
+        return [Correction(frame=f, decision=d, reasoning=r, key_frame=k) for f, d, r, k in ending_hindsight(event, cfg)]
     what = _WHAT[inf.type].format(other=inf.other_id or "it")
     head = f"Reflection on {what} at t={inf.time:.1f} s"
     frames = [f for f in event.history if f.progress_m <= event.progress_m]
@@ -109,6 +113,12 @@ def hindsight(event: ReflectionEvent, cfg: RulesSettings, decision_period_s: flo
     return out
 
 
+def _event_record(event: ReflectionEvent) -> dict:
+    if event.infraction is not None:
+        return event.infraction.model_dump(mode="json")
+    return {"ending": event.ending.value if event.ending else None, "time": event.time, "waited_s": event.waited_s}
+
+
 def correction_samples(event: ReflectionEvent, corrections: list[Correction], job_id: str) -> list[MemorySampleIn]:
     """The corrected samples for the memory bank, keyed so a re-run of the job adds nothing."""
     return [
@@ -117,7 +127,7 @@ def correction_samples(event: ReflectionEvent, corrections: list[Correction], jo
             case_hash=event.case_hash, run_id=event.run_id,
             sim_time=c.frame.time, scene_text=c.frame.scene_text, scene=c.frame.scene, caption=c.frame.caption,
             reasoning=c.reasoning, decision=c.decision, corrects_time=c.frame.time, job_id=job_id,
-            event=event.infraction.model_dump(mode="json") | {"key_frame": c.key_frame},
+            event=_event_record(event) | {"key_frame": c.key_frame},
             dedup_key=f"reflection|{event.key}|{c.frame.time:.2f}",
         )
         for c in corrections
@@ -127,9 +137,11 @@ def correction_samples(event: ReflectionEvent, corrections: list[Correction], jo
 REFLECTION_PROMPT = """
 
 # Reflection
-An accident or a traffic violation has just happened. You receive the event and the last frames before it
-(one per second): each with the scene description, the reasoning and the decision taken then. Find the key
-frame: the latest one from which a different decision would still have avoided the event. Give the correct
+An accident or a traffic violation has just happened, or the drive ended without arriving (blocked, timed out).
+You receive the event and frames before it (one per second): each with the scene description, the reasoning
+and the decision taken then; for an ending, also what the road users did afterwards. Find the key frame: the
+latest one from which a different decision would still have avoided the event (for an ending: the first frame
+where waiting was not needed). Give the correct
 reasoning and decision for that frame. Answer in exactly this format and nothing else:
 ## Key frame
 <the time of the key frame in seconds, as given>
@@ -146,6 +158,16 @@ def reflection_message(event: ReflectionEvent) -> str:
     """The user turn of the reflection prompt: the current event message plus the history, each frame with the
     scene text D and, as the rules reflection reads it, where the road user (or light, or sign) involved was."""
     i = event.infraction
+    if i is None:
+        ending = event.ending.value if event.ending else "ending"
+        lines = [f"Event: the episode ended without arriving ({ending}) at t={event.time:.1f} s, after the ego had "
+                 f"waited {event.waited_s:.0f} s, {event.progress_m:.1f} m along the route. No infraction happened: "
+                 "find the frame where waiting was not needed, if there was one.", "", "History:"]
+        for f in event.history:
+            lines += [f"### t={f.time:.1f} s (speed {f.speed:.1f} m/s)", f.scene_text, f"Reasoning: {f.reasoning}",
+                      f"Decision: {f.action.value}", ""]
+        return "\n".join([*lines, "What the road users did afterwards (the simulation's own future):",
+                          *ending_future_lines(event)])
     lines = [f"Event: {_WHAT[i.type].format(other=i.other_id or 'it')} at t={i.time:.1f} s "
              f"({i.type.value}, other actor {i.other_id or '-'} {i.other_type or ''}), "
              f"{event.progress_m:.1f} m along the route.", "", "History:"]

@@ -9,10 +9,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from leapad_service.config import Settings
-from leapad_service.schemas import CaseResult, CaseSpec, CaseStatus, Decision, Frame
+from leapad_service.schemas import CaseResult, CaseSpec, CaseStatus, Decision, EndReason, Frame
 from leapad_service.sim.agent import Agent
 from leapad_service.sim.executor import ActionExecutor
-from leapad_service.sim.history import HistoryQueue, ReflectionEvent
+from leapad_service.sim.history import HistoryQueue, ReflectionEvent, ending_event
 from leapad_service.sim.launch import follow_ego
 from leapad_service.sim.noise import PerceptionNoise
 from leapad_service.sim.scoring import ScoreKeeper, route_timeout_s
@@ -20,6 +20,9 @@ from leapad_service.sim.tracking import DetectionTracker
 from leapad_service.sim.world import SumoWorld
 
 log = logging.getLogger(__name__)
+
+#: at or below this the ego counts as waiting, for the history of a blocked ending [m/s]
+WALKING_PACE = 1.0
 
 
 @dataclass
@@ -123,6 +126,13 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
         if scorer.end_reason is not None:
             break
     loop_wall, loop_cpu = time.perf_counter() - loop0, time.process_time() - cpu0
+    if scorer.end_reason in (EndReason.BLOCKED, EndReason.TIMEOUT) and not scorer.infractions:
+        # a failure without an infraction teaches too: the wait and what the others did meanwhile (after an
+        # infraction, standing is its consequence, and the infraction's own event is what to learn from)
+        ending = ending_event(frames, scorer.end_reason, case=str(spec.path), case_id=spec.case_id,
+                              case_hash=spec.case_hash, standing_speed=WALKING_PACE)
+        if ending is not None:
+            events.append(ending)
     lat = np.asarray(latencies) if latencies else np.zeros(1)
     result = CaseResult(
         case=str(spec.path), case_id=spec.case_id, case_hash=spec.case_hash, agent=agent.name, seed=seed,
