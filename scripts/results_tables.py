@@ -1,28 +1,40 @@
 """Render the measurement tables of docs/results/ from committed results files, never by hand.
 
-A results page marks each table it wants with two HTML comments; everything between them is generated:
+A results page marks what it wants generated with two HTML comments, each alone on its line; everything
+between them is rewritten:
 
     <!-- results-table: data/demo -->
     ...
     <!-- /results-table -->
 
-The path (relative to docs/results/) is a data folder holding a file ``COMMIT`` (the code version the run was
-measured on: the output of ``git rev-parse HEAD``, plus ``-dirty`` if the tree had changes) and one or more run
-folders, each with the ``results.json`` that ``leapad eval`` (or ``leapad demo``, one per agent and phase)
-wrote. The table has one row per run folder: what ``summary`` says of it (cases, DS/RC/IS mean ± std over its
-routes, km driven, infractions by type, fallbacks), the run's agent and SUMO seed from its header.
+    <!-- results-file: data/demo/summary.md -->
+    ...
+    <!-- /results-file -->
+
+Paths are relative to docs/results/. A ``results-table`` names a data folder holding a file ``COMMIT`` (the
+code version the run was measured on: the output of ``git rev-parse HEAD`` of the clean checkout that ran)
+and one or more run folders, each with the ``results.json`` that ``leapad eval`` (or ``leapad demo``, one per
+agent and phase, or ``leapad experiment``, one per condition and seed) wrote. The table has one row per run
+folder: what its ``summary`` says (routes, DS/RC/IS mean ± std over them, km driven, infractions by type,
+fallbacks) and the run's agent and SUMO seed from its header, under the code version.
+
+A ``results-file`` names a file a run wrote inside such a data folder: a Markdown report (the demo's
+``summary.md``) is included as it is, a JSON object of numbers (the demo's ``timings.json``) becomes a
+two-column table.
 
     .venv/bin/python scripts/results_tables.py            # rewrite every docs/results/*.md
     .venv/bin/python scripts/results_tables.py --check    # exit 1 if a page differs from what it would write
     .venv/bin/python scripts/results_tables.py docs/results/demo.md
 
-A data folder that is missing, has no ``COMMIT`` or no ``results.json`` is an error that names it (exit 2).
+A data folder or file that is missing, a folder without ``COMMIT`` or without any ``results.json`` is an error
+that names it (exit 2).
 ``tests/static/test_docs.py`` runs the check.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import sys
 from pathlib import Path
@@ -33,8 +45,8 @@ from leapad_service.schemas import InfractionType
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "docs" / "results"
 #: a marker pair, each comment alone on its line at the line's start (an indented example in a code block is not one)
-MARKER = re.compile(r"^(?P<open><!-- results-table: (?P<path>[^\s>]+) -->\n)(?P<body>.*?)"
-                    r"^(?P<close><!-- /results-table -->)$", re.S | re.M)
+MARKER = re.compile(r"^(?P<open><!-- results-(?P<kind>table|file): (?P<path>[^\s>]+) -->\n)(?P<body>.*?)"
+                    r"^(?P<close><!-- /results-(?P=kind) -->)$", re.S | re.M)
 COMMIT_FILE = "COMMIT"
 INFRACTION_LABELS = {
     InfractionType.COLLISION_PEDESTRIAN: "ped. collisions",
@@ -107,24 +119,57 @@ def render_table(data: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _data_folder(path: Path) -> Path:
+    """The data folder (the one holding ``COMMIT``) a results file lies in."""
+    for folder in path.parents:
+        if (folder / COMMIT_FILE).is_file():
+            return folder
+        if folder.name == "data":
+            break
+    raise ResultsDataError(f"{path} lies in no data folder with a {COMMIT_FILE} file")
+
+
+def render_file(path: Path) -> str:
+    """The generated block for one file a run wrote: a Markdown report as it is, a JSON object as a table."""
+    path = path.resolve()
+    if not path.is_file():
+        raise ResultsDataError(f"the results file {path} does not exist: copy it from the run's output folder "
+                               "(see docs/results/index.md)")
+    commit = commit_of(_data_folder(path))
+    head = f"`{path.name}` as the run wrote it, on code version `{commit}`."
+    if path.suffix == ".md":
+        return f"{head}\n\n{path.read_text(encoding='utf-8').strip()}\n"
+    if path.suffix == ".json":
+        data = json.loads(path.read_text(encoding="utf-8"))
+        if not isinstance(data, dict) or not all(isinstance(v, int | float) for v in data.values()):
+            raise ResultsDataError(f"{path} is not a JSON object of numbers")
+        rows = [f"| {key} | {value:g} |" for key, value in data.items()]
+        return "\n".join([head, "", f"| {path.stem} | value |", "|---|---:|", *rows]) + "\n"
+    raise ResultsDataError(f"{path}: only .md and .json results files can be included")
+
+
+def render_block(kind: str, path: Path) -> str:
+    """What lies between a marker pair of ``kind`` (``table`` or ``file``) naming ``path``."""
+    return render_table(path) if kind == "table" else render_file(path)
+
+
 def rewrite(page: Path) -> str:
-    """``page``'s text with every marked table regenerated (:class:`ResultsDataError` if data is missing)."""
+    """``page``'s text with every marked block regenerated (:class:`ResultsDataError` if data is missing)."""
     text = page.read_text(encoding="utf-8")
 
     def block(m: re.Match) -> str:
-        data = (page.parent / m["path"])
         try:
-            table = render_table(data)
+            body = render_block(m["kind"], page.parent / m["path"])
         except ResultsDataError as exc:
-            raise ResultsDataError(f"{page}: results-table {m['path']}: {exc}") from exc
-        return f"{m['open']}\n{table}\n{m['close']}"
+            raise ResultsDataError(f"{page}: results-{m['kind']} {m['path']}: {exc}") from exc
+        return f"{m['open']}\n{body}\n{m['close']}"
 
     return MARKER.sub(block, text)
 
 
-def markers(page: Path) -> list[str]:
-    """The data paths a page's markers name."""
-    return [m["path"] for m in MARKER.finditer(page.read_text(encoding="utf-8"))]
+def markers(page: Path) -> list[tuple[str, str]]:
+    """(kind, data path) of every marker pair on a page."""
+    return [(m["kind"], m["path"]) for m in MARKER.finditer(page.read_text(encoding="utf-8"))]
 
 
 def main(argv: list[str] | None = None) -> int:

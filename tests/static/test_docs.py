@@ -86,18 +86,20 @@ def test_the_configuration_page_names_every_setting_and_hides_secrets():
     assert "| `LEAPAD_ANALYTIC__BACKEND` | one of `rules`, `llm` | `rules` |" in page
 
 
-def _results_markers() -> list[tuple[Path, str]]:
+def _results_markers() -> list[tuple[Path, str, str]]:
     tables = _script("results_tables")
-    return [(page, path) for page in sorted((ROOT / "docs" / "results").glob("*.md")) for path in tables.markers(page)]
+    return [(page, kind, path) for page in sorted((ROOT / "docs" / "results").glob("*.md"))
+            for kind, path in tables.markers(page)]
 
 
-@pytest.mark.parametrize("page, data", _results_markers(), ids=lambda v: v.name if isinstance(v, Path) else v)
-def test_results_tables_are_generated_from_their_data(page, data):
+@pytest.mark.parametrize("page, kind, data", _results_markers(),
+                         ids=lambda v: v.name if isinstance(v, Path) else v)
+def test_results_blocks_are_generated_from_their_data(page, kind, data):
     tables = _script("results_tables")
-    if not (page.parent / data).is_dir():
+    if not (page.parent / data).exists():
         pytest.skip(f"{page.name}: {data} is not committed yet")
-    block = next(m for m in tables.MARKER.finditer(page.read_text()) if m["path"] == data)
-    assert block["body"] == f"\n{tables.render_table(page.parent / data)}\n", (
+    block = next(m for m in tables.MARKER.finditer(page.read_text()) if (m["kind"], m["path"]) == (kind, data))
+    assert block["body"] == f"\n{tables.render_block(kind, page.parent / data)}\n", (
         f"{page.name} is stale: run .venv/bin/python scripts/results_tables.py")
 
 
@@ -117,7 +119,8 @@ def test_the_results_generator_renders_a_run_folder_and_names_missing_data(tmp_p
     tables = _script("results_tables")
     data = tmp_path / "data" / "x"
     page = tmp_path / "x.md"
-    page.write_text("# x\n\n<!-- results-table: data/x -->\nold\n<!-- /results-table -->\n\ntail\n")
+    page.write_text("# x\n\n<!-- results-table: data/x -->\nold\n<!-- /results-table -->\n\ntail\n"
+                    "    <!-- results-table: data/an-indented-example -->\n    <!-- /results-table -->\n")
     with pytest.raises(tables.ResultsDataError, match="does not exist"):
         tables.rewrite(page)
     for agent, ds in (("sumo", 100.0), ("always-ac", 60.0)):
@@ -131,10 +134,18 @@ def test_the_results_generator_renders_a_run_folder_and_names_missing_data(tmp_p
     (data / "COMMIT").write_text("0123456789abcdef0123456789abcdef01234567\n")
     text = tables.rewrite(page)
     assert text.startswith("# x\n\n<!-- results-table: data/x -->\n\nMeasured on code version `0123456789abcdef")
-    assert text.endswith("<!-- /results-table -->\n\ntail\n") and "\nold\n" not in text
+    assert "<!-- /results-table -->\n\ntail\n    <!-- results-table: data/an-indented" in text
+    assert "\nold\n" not in text
     rows = [line for line in text.splitlines() if line.startswith("| `")]
     assert rows[0].startswith("| `always-ac` | `always-ac` | 42 | 1 | 0 | 60.0 ± 0.0 | 100.0 ± 0.0 | 60.0 ± 0.0 | 0.50 "
                               "| 0 | 1 |")
     assert rows[1].startswith("| `sumo` | `sumo` | 42 | 1 | 0 | 100.0 ± 0.0 |")
     page.write_text(text)
     assert tables.rewrite(page) == text  # regenerating is stable
+    (data / "timings.json").write_text('{"drive": 12.5, "total": 30}\n')
+    (data / "summary.md").write_text("| agent | DS |\n|---|---:|\n| sumo | 100.0 |\n")
+    assert tables.render_file(data / "timings.json").endswith("| timings | value |\n|---|---:|\n| drive | 12.5 |\n"
+                                                              "| total | 30 |\n")
+    assert tables.render_file(data / "summary.md").endswith("\n\n| agent | DS |\n|---|---:|\n| sumo | 100.0 |\n")
+    with pytest.raises(tables.ResultsDataError, match="does not exist"):
+        tables.render_file(data / "nothing.md")
