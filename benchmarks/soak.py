@@ -4,9 +4,11 @@
 
 Starts `leapad serve api` on loopback over a fresh bank, then for the given time runs: N client threads
 (create, list, get, search, stats), one thread that withdraws and restores acknowledged samples through the
-API, and a CLI writer (`leapad memory import` of fresh files, one process per import). At the end it prints
-the 5xx count, lost writes (acknowledged samples missing from the database) and whether the search index
-equals the active rows, both in the server (its vector count) and in the index file (`leapad db check`).
+API, a CLI writer (`leapad memory import` of fresh files, one process per import) and a hostile client (lone
+surrogates, filters no endpoint applies, names too long, and the bundles of the hostile-case corpus in
+tests/hostile.py, each of which must get a 4xx). At the end it prints the 5xx count, lost writes (acknowledged
+samples missing from the database) and whether the search index equals the active rows, both in the server
+(its vector count) and in the index file (`leapad db check`).
 """
 
 from __future__ import annotations
@@ -25,6 +27,9 @@ from pathlib import Path
 
 import httpx
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+import hostile  # noqa: E402  (the hostile-case corpus the tests build)
+
 KEY = "soak-key"
 CAPTIONS = ["car, ego lane, 5-10m", "red traffic light, ego lane, 20-40m", "pedestrian, crossing, 5-10m",
             "bus, left lane, 10-20m", "stop sign, ego lane, 0-5m", "no critical objects"]
@@ -36,6 +41,7 @@ class Tally:
     def __init__(self) -> None:
         self.lock = threading.Lock()
         self.requests = self.errors_5xx = self.failures = 0
+        self.hostile = self.hostile_accepted = 0
         self.acked: list[int] = []
 
     def record(self, response: httpx.Response | None) -> None:
@@ -94,6 +100,40 @@ def curator_loop(base: str, stop: float, tally: Tally) -> None:
                         tally.record(None)
 
 
+def _hostile_requests(work: Path) -> list[tuple[str, str, dict]]:
+    """(method, path, httpx arguments) of requests that must each get a 4xx."""
+    surrogate = '"\\ud800"'
+    body = {"content-type": "application/json"}
+    out = [("post", "/v1/memory", {"content": f'{{"scene_text": {surrogate}, "caption": "c", "reasoning": "r", '
+                                              '"decision": "AC"}', "headers": body}),
+           ("post", "/v1/memory/search", {"content": f'{{"query": {surrogate}}}', "headers": body}),
+           ("post", "/v1/runs", {"json": {"cases": ["c" * 300], "agent": "sumo"}}),
+           ("get", "/v1/memory", {"params": {"since": "2024-01-01"}}),
+           ("get", "/v1/runs/abc/frames", {"params": {"case": "x" * 1000}})]
+    outside = str(work / "outside")
+    for n, probe in enumerate([lambda: hostile.additional_output(outside), lambda: hostile.device_output(outside),
+                               lambda: hostile.include_outside("/etc/passwd"), hostile.external_dtd,
+                               hostile.entity_bomb, hostile.include_fanout, hostile.gzip_bomb_config]):
+        out.append(("post", "/v1/cases", {"params": {"name": f"hostile{n}"}, "content": hostile.zipped(probe())}))
+    return out
+
+
+def hostile_loop(base: str, stop: float, tally: Tally, work: Path) -> None:
+    requests = _hostile_requests(work)
+    with httpx.Client(base_url=base, headers={"X-API-Key": KEY}, timeout=60) as http:
+        while time.time() < stop:
+            for method, path, kwargs in requests:
+                try:
+                    r = getattr(http, method)(path, **kwargs)
+                except httpx.HTTPError:
+                    r = None
+                tally.record(r)
+                with tally.lock:
+                    tally.hostile += 1
+                    tally.hostile_accepted += r is not None and r.status_code < 400
+                time.sleep(0.05)
+
+
 def cli_writer(url: str, work: Path, stop: float, env: dict) -> tuple[int, int, int]:
     """Imports of 20 fresh samples each until ``stop``; returns (imports, samples added, failed imports)."""
     n = added = failed = 0
@@ -148,6 +188,7 @@ def main() -> None:
     stop = t0 + args.seconds
     threads = [threading.Thread(target=client_loop, args=(base, stop, tally, i)) for i in range(args.clients)]
     threads.append(threading.Thread(target=curator_loop, args=(base, stop, tally)))
+    threads.append(threading.Thread(target=hostile_loop, args=(base, stop, tally, work)))
     cli_result: list[tuple[int, int, int]] = []
     threads.append(threading.Thread(target=lambda: cli_result.append(cli_writer(url, work, stop, env))))
     for t in threads:
@@ -173,6 +214,8 @@ def main() -> None:
     print(f"{args.clients} clients + curator + CLI writer for {elapsed:.0f} s on loopback")
     print(f"requests {tally.requests} ({tally.requests / elapsed:.0f}/s), 5xx {tally.errors_5xx}, "
           f"transport failures {tally.failures}")
+    print(f"hostile requests {tally.hostile}, answered below 400 {tally.hostile_accepted} (each must get a 4xx); "
+          f"written outside: {'yes' if (work / 'outside').exists() else 'nothing'}")
     print(f"API writes acknowledged {len(tally.acked)}, lost {len(lost)}; CLI imports {imports} "
           f"({cli_failed} failed), CLI samples reported {cli_added}, stored {cli_rows}, lost {cli_added - cli_rows}")
     print(f"server index vectors {metrics.get('leapad_index_vectors')} vs active rows {active} "
