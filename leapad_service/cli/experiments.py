@@ -322,3 +322,58 @@ def _reflection_chain(k, out, bank, all_cases, roots, workers, rounds, threshold
 
 def _base_memory(memory: str | None) -> str:
     return memory or get_settings().memory.url
+
+
+@experiment_app.command("loop")
+def loop_cmd(
+    cases: Annotated[list[str], typer.Argument(help="case files, globs or directories")],
+    model: Annotated[str, typer.Option(help="System I's checkpoint (heuristic) or model folder (heuristic-lm)")],
+    memory: Memory = None, out: Out = None, agent: Agent = "heuristic", workers: Workers = 2,
+    seeds: Annotated[int, typer.Option(min=1, help="SUMO seeds 1..N per round")] = 3,
+) -> None:
+    """The loop closed: System I alone, again after reflecting on every failure (memory only, no retraining),
+    then with the gate to System II; on a copy of the bank, per round DS/RC/IS over the SUMO seeds, infractions,
+    blocked endings, escalation rate and the failed routes each round fixed."""
+    from leapad_service.evaluation.cases import CaseSelectionError, select_cases
+    from leapad_service.pipelines.loop import LoopInputs, closed_loop
+
+    try:
+        selected = select_cases(cases)
+    except CaseSelectionError as exc:
+        raise typer.BadParameter(str(exc)) from exc
+    out = out or Path("runs/experiments/loop")
+    inputs = LoopInputs(cases=selected.cases, agent=_system_one(agent), settings=_base(model, memory), out=out,
+                        seeds=list(range(1, seeds + 1)), workers=workers, roots=selected.roots)
+    closed_loop(inputs, progress=lambda line: typer.echo(line, err=True))
+    typer.echo((out / "table.md").read_text())
+    typer.echo(f"table {out / 'table.md'}, data {out / 'summary.json'}")
+
+
+@experiment_app.command("gate")
+def gate_cmd(
+    cases: Annotated[list[str], typer.Argument(help="case files, globs or directories")],
+    model: Annotated[str, typer.Option(help="System I's checkpoint (heuristic) or model folder (heuristic-lm)")],
+    memory: Memory = None, out: Out = None, agent: Agent = "heuristic", workers: Workers = 2,
+    seeds: Annotated[int, typer.Option(min=1, help="SUMO seeds 1..N per threshold")] = 3,
+    thresholds: Annotated[str, typer.Option(help="confidence thresholds, comma-separated")] = "0,0.4,0.5,0.6,0.7,0.8",
+) -> None:
+    """DS against escalation rate: System I alone, and gated at each confidence threshold (0: the hard
+    constraints only)."""
+    from leapad_service.evaluation.cases import CaseSelectionError, select_cases
+    from leapad_service.evaluation.gate_sweep import sweep
+
+    try:
+        values = [float(t) for t in thresholds.split(",") if t.strip()]
+    except ValueError as exc:
+        raise typer.BadParameter(f"--thresholds takes numbers between 0 and 1: {exc}") from exc
+    if not values or any(not 0 <= t <= 1 for t in values):
+        raise typer.BadParameter("--thresholds takes numbers between 0 and 1, e.g. 0,0.5,0.6")
+    try:
+        selected = select_cases(cases)
+    except CaseSelectionError as exc:
+        raise typer.BadParameter(str(exc)) from exc
+    out = out or Path("runs/experiments/gate")
+    sweep(selected.cases, _system_one(agent), _base(model, memory), out, values, list(range(1, seeds + 1)),
+          workers, selected.roots)
+    typer.echo((out / "table.md").read_text())
+    typer.echo(f"table {out / 'table.md'}, data {out / 'summary.json'}")

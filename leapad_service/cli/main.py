@@ -96,7 +96,8 @@ def eval_cmd(
     shots: Annotated[int | None, typer.Option(min=0, help="heuristic: memories retrieved per decision")] = None,
     executor: Annotated[Executor, typer.Option(help="local worker processes, or tasks on a Ray cluster")] = "local",
     address: Annotated[str | None, typer.Option(help="ray: the cluster address (default: a local Ray)")] = None,
-    reflect: Annotated[bool, typer.Option(help="queue a reflection job for every infraction (memory bank: --memory)")] = False,
+    reflect: Annotated[bool, typer.Option(help="queue a reflection job for every failure: infractions, blocked "
+                                               "endings, timeouts (memory bank: --memory)")] = False,
     worker: Annotated[bool, typer.Option(help="with --reflect: run the job consumer in this process")] = True,
     gui: Annotated[bool, typer.Option(help="watch the ego drive: the same loop over TraCI in sumo-gui (one "
                                            "worker, needs a display; LEAPAD_GUI_DELAY_MS per step)")] = False,

@@ -11,6 +11,7 @@ moved through the area, or a leader standing right ahead that the ego could not 
 from __future__ import annotations
 
 from leapad_service.config import RulesSettings
+from leapad_service.decision.analytic.rules import RuleReasoner
 from leapad_service.schemas import CriticalObject, MetaAction, ObjectCategory, PathRelation
 from leapad_service.sim.history import HistoryFrame, ObjectFuture, ReflectionEvent
 
@@ -33,7 +34,8 @@ def _holds_ego(obj: CriticalObject, cfg: RulesSettings) -> str | None:
     return None
 
 
-def waiting_was_needless(frame: HistoryFrame, future: list[ObjectFuture], cfg: RulesSettings) -> str | None:
+def waiting_was_needless(frame: HistoryFrame, future: list[ObjectFuture], cfg: RulesSettings,
+                         v_max: float) -> str | None:
     """The evidence that leaving this waiting frame was safe, as a sentence, or None where there is none."""
     if frame.scene is None or frame.speed > WAITING or frame.action is MetaAction.AC:
         return None
@@ -41,6 +43,10 @@ def waiting_was_needless(frame: HistoryFrame, future: list[ObjectFuture], cfg: R
         return None
     awaited = [o for o in frame.scene.objects if o.path in _CONFLICTING]
     if not awaited:
+        # nobody to wait for: hesitation, if the rules reasoner, deciding this scene afresh, would have gone
+        rules = RuleReasoner(cfg, v_max).decide(frame.scene)
+        if rules.action in (MetaAction.AC, MetaAction.IDLE):
+            return f"no road user's path met mine, and the traffic rules allowed {rules.action.value}"
         return None
     after = {f.id: f for f in future}
     waiting = []
@@ -50,22 +56,23 @@ def waiting_was_needless(frame: HistoryFrame, future: list[ObjectFuture], cfg: R
             return None  # it moved on or through the area: the wait may have been for it
         waiting.append(f"{obj.category.value} {obj.id} stood {fut.seen_s:.0f} s (at most {fut.max_speed:.1f} m/s) "
                        "and never entered the conflict area")
-    return "; ".join(waiting)
+    return "the road users I waited for were waiting for me: " + "; ".join(waiting)
 
 
-def ending_hindsight(event: ReflectionEvent, cfg: RulesSettings) -> list[tuple[HistoryFrame, MetaAction, str, bool]]:
+def ending_hindsight(event: ReflectionEvent, cfg: RulesSettings,
+                     v_max: float) -> list[tuple[HistoryFrame, MetaAction, str, bool]]:
     """(frame, correct decision, reasoning, key frame?) for the waiting frames the future shows were deadlocks;
     empty when it shows none."""
     what = "blocked" if event.ending is not None and event.ending.value == "agent_blocked" else "timed out"
     out: list[tuple[HistoryFrame, MetaAction, str, bool]] = []
     for frame in event.history:
-        evidence = waiting_was_needless(frame, event.future.get(frame.time, []), cfg)
+        evidence = waiting_was_needless(frame, event.future.get(frame.time, []), cfg, v_max)
         if evidence is None:
             continue
         reason = (f"Reflection on the episode that ended {what} after the ego had waited {event.waited_s:.0f} s "
                   f"(t={event.time:.1f} s). At t={frame.time:.1f} s I drove {frame.speed:.1f} m/s and chose "
-                  f"{frame.action.value}, waiting for road users who were waiting for me: {evidence}. The conflict "
-                  f"area stayed clear, so proceeding was safe"
+                  f"{frame.action.value}, but waiting was not needed: {evidence}. The way stayed clear, so "
+                  f"proceeding was safe"
                   + (": this is where the wait became a deadlock." if not out else ".")
                   + f" Scene then: {frame.caption}. Correct decision: AC.")
         out.append((frame, MetaAction.AC, reason, not out))

@@ -72,7 +72,9 @@ def hindsight(event: ReflectionEvent, cfg: RulesSettings, decision_period_s: flo
     """
     inf = event.infraction
     if inf is None:  # blocked or timed out: the simulation's future says where waiting was needless
-        return [Correction(frame=f, decision=d, reasoning=r, key_frame=k) for f, d, r, k in ending_hindsight(event, cfg)]
+        cap = v_max if v_max is not None else Settings.model_fields["v_max"].default
+        return [Correction(frame=f, decision=d, reasoning=r, key_frame=k)
+                for f, d, r, k in ending_hindsight(event, cfg, cap)]
     what = _WHAT[inf.type].format(other=inf.other_id or "it")
     head = f"Reflection on {what} at t={inf.time:.1f} s"
     frames = [f for f in event.history if f.progress_m <= event.progress_m]

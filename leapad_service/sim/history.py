@@ -119,6 +119,10 @@ def object_futures(after: list[Frame], ids: list[str], period_s: float) -> list[
     return out
 
 
+def _object_ids(frame: Frame) -> list[str]:
+    return [o.id for o in frame.scene_data.objects] if frame.scene_data is not None else []
+
+
 def ending_event(frames: list[Frame], ending: EndReason, *, case: str, case_id: str, case_hash: str,
                  standing_speed: float, hz: float = 1.0, size: int = 10) -> ReflectionEvent | None:
     """The reflection event of an episode that ended blocked or timed out: up to ``size`` frames at ``hz`` from
@@ -137,8 +141,7 @@ def ending_event(frames: list[Frame], ending: EndReason, *, case: str, case_id: 
             last = described[i].time
         if len(kept) == size:
             break
-    future = {described[i].time: object_futures(described[i + 1:], [o.id for o in described[i].scene_data.objects],
-                                                period) for i in kept}
+    future = {described[i].time: object_futures(described[i + 1:], _object_ids(described[i]), period) for i in kept}
     end = described[-1]
     return ReflectionEvent(case=case, case_id=case_id, case_hash=case_hash, ending=ending, time=end.time,
                            waited_s=round(end.time - described[start].time, 2), progress_m=end.progress_m,

@@ -62,7 +62,7 @@ def test_a_deadlock_wait_is_corrected_to_proceed_with_the_evidence():
     assert corrections[0].key_frame and not any(c.key_frame for c in corrections[1:])
     assert corrections[0].frame.speed == 0.0
     assert "never entered the conflict area" in corrections[0].reasoning
-    assert "waiting for me" in corrections[0].reasoning and "proceeding was safe" in corrections[0].reasoning
+    assert "were waiting for me" in corrections[0].reasoning and "proceeding was safe" in corrections[0].reasoning
     (sample, *_) = correction_samples(blocked_drive(), corrections, "job1")
     assert sample.event["ending"] == "agent_blocked" and sample.event["key_frame"] is True
 
@@ -89,3 +89,12 @@ def test_an_event_is_an_infraction_or_an_ending():
 
     with pytest.raises(ValidationError, match="exactly one"):
         ReflectionEvent(case="c", progress_m=0.0, history=[])
+
+
+def test_waiting_with_nobody_to_wait_for_is_corrected_where_the_rules_go():
+    sign = CriticalObject(id="stop@x", category=ObjectCategory.STOP_SIGN, lane=LaneRelation.EGO_LANE, distance=1.5,
+                          gap=1.5, motion=Motion.STOPPED, state="stopped")
+    frames = [frame(5.0 + t * 0.5, 0.0, [sign], MetaAction.DC, progress=25.0) for t in range(360)]
+    event = ending_event(frames, EndReason.BLOCKED, case="c", case_id="c", case_hash="h", standing_speed=1.0)
+    (first, *_) = hindsight(event, RULES)
+    assert first.decision is MetaAction.AC and "no road user's path met mine" in first.reasoning

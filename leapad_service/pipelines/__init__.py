@@ -1,0 +1,2 @@
+"""Pipelines: whole jobs built from the evaluation and the job queue (the closed dual-process loop), as plain
+functions over typed inputs with progress callbacks; the command line and the API only parse and call them."""
