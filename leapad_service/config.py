@@ -40,6 +40,26 @@ class ScoringSettings(BaseModel):
     )
 
 
+class SSMSettings(BaseModel):
+    """SUMO's surrogate-safety device (SSM) on the ego: its measures, thresholds and output file.
+
+    The thresholds are SUMO's own defaults; SUMO logs an encounter as a conflict when one of its measures passes
+    its threshold (TTC or PET below, DRAC above). docs/metrics.md says what SSM cannot measure.
+    """
+
+    enabled: bool = Field(True, description="equip the ego with SUMO's SSM device and record its figures per episode")
+    ttc_s: float = Field(3.0, gt=0, description="time-to-collision threshold: a conflict below it [s]")
+    drac: float = Field(3.0, gt=0, description="deceleration-rate-to-avoid-a-crash threshold: a conflict above it "
+                                               "[m/s^2]")
+    pet_s: float = Field(2.0, gt=0, description="post-encroachment-time threshold: a conflict below it [s]")
+    range_m: float = Field(50.0, gt=0, description="road users this close to the ego are traced [m]")
+    extratime_s: float = Field(5.0, gt=0, description="an encounter is traced this long after it ended (PET needs it) "
+                                                      "[s]")
+    dir: str | None = Field(None, description="where the device writes its XML, one file per case and seed; unset: "
+                                              "DIR/ssm inside a `leapad eval` run directory, a temporary file "
+                                              "elsewhere")
+
+
 class NoiseSettings(BaseModel):
     """Perception-noise model, off by default (``enabled``; ``leapad eval --noise``), to study robustness.
 
@@ -188,6 +208,9 @@ class HeuristicSettings(BaseModel):
                                                "weights calibrated at training; close corrections decide")
     correction_weight: float = Field(0.75, ge=0, le=1, description="the least share of a decision a close "
                                                                    "reflection correction gets in that mix")
+    lm_correction_close: float = Field(0.99, ge=0, le=1, description="heuristic-lm: the least retrieval "
+                                       "similarity at which a reflection correction among its shots takes part in "
+                                       "the decision")
     lm_device: str = Field("auto", description="heuristic-lm: auto (a GPU where there is one) | cpu | cuda")
     lm_threads: int = Field(1, ge=0, le=256, description="heuristic-lm on the CPU: torch threads per process (0: torch's "
                                                  "default, one per core). 1 suits a small model with an episode "
@@ -283,6 +306,7 @@ class Settings(BaseSettings):
     workers: int = Field(1, ge=1)
     pid: PIDSettings = PIDSettings()
     scoring: ScoringSettings = ScoringSettings()
+    ssm: SSMSettings = SSMSettings()
     perception: PerceptionSettings = PerceptionSettings()
     analytic: AnalyticSettings = AnalyticSettings()
     memory: MemorySettings = MemorySettings()

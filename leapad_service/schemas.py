@@ -11,6 +11,7 @@ from typing import Any, Self
 
 from pydantic import BaseModel, ConfigDict, Field, FiniteFloat, field_validator, model_validator
 
+from leapad_service.metrics_models import MotionMetrics, SSMResult  # noqa: F401  (re-exported)
 from leapad_service.perception_models import (  # noqa: F401  (re-exported: every boundary imports from here)
     Conflict,
     ConflictKind,
@@ -362,6 +363,8 @@ class CaseResult(BaseModel):
     decision_latency_ms_p99: float = 0.0
     cache_lookups: int = Field(0, description="decisions that asked the LLM response cache")
     cache_hits: int = Field(0, description="...and were answered from it")
+    ssm: SSMResult | None = Field(None, description="surrogate safety from SUMO's SSM device; None when it was off")
+    motion: MotionMetrics | None = Field(None, description="efficiency and comfort; None for a case not driven")
 
 
 class RunSummary(BaseModel):
@@ -390,6 +393,12 @@ class RunSummary(BaseModel):
     escalations: int = Field(0, description="decisions the gate handed from System I to System II")
     escalation_rate: float = Field(0.0, description="escalations / decisions")
     decision_latency_ms_p50: float = Field(0.0, description="median over the scored cases of their latency p50")
+    success_rate: float = Field(0.0, description="scored cases completed with no infraction / scored cases")
+    ssm_conflicts: int = Field(0, description="SSM conflicts over the scored cases")
+    ssm_conflicts_per_km: float | None = Field(None, description="...per km driven; None when no case recorded SSM")
+    speed_limit_ratio_mean: float | None = Field(None, description="mean over the scored cases of mean speed / "
+                                                 "speed limit")
+    hard_brakes_per_km: float | None = Field(None, description="hard-braking events per km driven")
 
 
 class CaseSpec(BaseModel):

@@ -10,6 +10,7 @@ from typing import Annotated
 import typer
 
 from leapad_service.cli.adapt import adapt_cmd, inputs_cmd, table5_cmd
+from leapad_service.cli.compare import compare_cmd, eval_seeds, export_carla_cmd
 from leapad_service.cli.experiments import experiment_app
 from leapad_service.cli.lm import lm_init_cmd, train_encoder_cmd, train_lm_cmd
 from leapad_service.cli.memory import MEMORY_HELP, accumulate_cmd, db_app, memory_app, relabel_cmd
@@ -80,6 +81,8 @@ def eval_cmd(
     out: Annotated[Path, typer.Option(help="results directory")] = Path("runs/eval"),
     workers: Annotated[int | None, typer.Option(min=1, help="parallel SUMO worker processes (default: settings)")] = None,
     seed: Annotated[int | None, typer.Option(help="SUMO seed (default: settings)")] = None,
+    seeds: Annotated[int | None, typer.Option(min=1, help="run N SUMO seeds from --seed on (OUT/seed-S each) and "
+                                                          "summarise them with bootstrap intervals")] = None,
     resume: Annotated[bool, typer.Option(help="skip cases already scored in OUT")] = False,
     net: Annotated[str | None, typer.Option(help="network for .rou.xml cases")] = None,
     ego_id: Annotated[str | None, typer.Option(
@@ -125,9 +128,18 @@ def eval_cmd(
                               noise=noise, gate=gate, learn=learn)
     if settings.heuristic.model and (note := ensemble_note(Path(settings.heuristic.model))):
         typer.echo(note, err=True)
+    if reflect and seeds is not None:
+        raise typer.BadParameter("--seeds does not combine with --reflect", param_hint="--seeds")
     if reflect:
         return _eval_with_reflection(cases, agent, out, settings, workers, seed, resume, net, worker)
     collector = escalation_collector(agent, settings, out)
+    if seeds is not None:
+        failed = eval_seeds(cases, agent, out, settings, seeds, first=seed, workers=workers or settings.workers,
+                            resume=resume, net=net, executor=Executor(executor).value, address=address,
+                            on_output=collector)
+        if collector is not None:
+            typer.echo(_store_escalations(collector, settings))
+        raise typer.Exit(code=1 if failed else 0)
     try:
         selected = select_cases(cases)
         _, summary = evaluate(
@@ -395,6 +407,8 @@ app.add_typer(experiment_app, name="experiment")
 app.add_typer(db_app, name="db")
 app.add_typer(scenarios_app, name="scenarios")
 app.command("accumulate")(accumulate_cmd)
+app.command("compare")(compare_cmd)
+app.command("export-carla")(export_carla_cmd)
 app.command("relabel")(relabel_cmd)
 app.command("lm-init")(lm_init_cmd)
 app.command("train-lm")(train_lm_cmd)

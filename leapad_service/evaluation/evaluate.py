@@ -69,6 +69,8 @@ def evaluate_many(
         dump = settings.model_dump()
         if dump["analytic"]["llm"]["cache_dir"] is None:  # the run's workers share one LLM response cache
             dump["analytic"]["llm"]["cache_dir"] = str(Path(job.out_dir) / "llm-cache")
+        if dump["ssm"]["dir"] is None:  # SUMO's SSM output stays with the run it measured
+            dump["ssm"]["dir"] = str(Path(job.out_dir).resolve() / "ssm")
         run_todo = [EpisodeTask(case=c, agent=job.agent, seed=seed, net=job.net, root=job.roots.get(c),
                                 settings=dump, job=n, run_id=str(job.out_dir))
                     for c in job.cases if not (job.resume and store.is_scored(c))]

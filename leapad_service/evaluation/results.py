@@ -17,6 +17,7 @@ from pathlib import Path
 from pydantic import BaseModel, Field
 
 from leapad_service.errors import LeapadError
+from leapad_service.evaluation.metrics import CSV_MEASURES, csv_measures, success
 from leapad_service.evaluation.summary import summarize
 from leapad_service.schemas import CaseResult, CaseStatus, Frame, InfractionType, RunSummary
 from leapad_service.sim.case import case_id_of
@@ -199,13 +200,14 @@ class ResultsStore:
 
 
 def to_csv(results: list[CaseResult]) -> str:
-    """One row per case, infraction counts by type in their own columns."""
+    """One row per case, infraction counts by type in their own columns, then success, SSM, efficiency and
+    comfort (docs/metrics.md): numbers and True/False only, empty where not measured, so pandas types them."""
     types = [t.value for t in InfractionType]
     buf = io.StringIO()
     writer = csv.writer(buf)
     writer.writerow(
         ["case", "case_id", "agent", "seed", "status", "end_reason", "ds", "rc", "is", *types,
-         "route_length_m", "sim_time_s", "wall_time_s", "decisions", "failure_kind", "error"]
+         "route_length_m", "sim_time_s", "wall_time_s", "decisions", *CSV_MEASURES, "failure_kind", "error"]
     )
     for r in results:
         counts = {t: 0 for t in types}
@@ -214,7 +216,7 @@ def to_csv(results: list[CaseResult]) -> str:
         writer.writerow(
             [r.case, r.case_id, r.agent, r.seed, r.status.value, r.end_reason.value if r.end_reason else "",
              r.ds, r.rc, r.is_, *counts.values(), r.route_length_m, r.sim_time_s, r.wall_time_s, r.decisions,
-             r.failure_kind.value if r.failure_kind else "", r.error or ""]
+             *csv_measures(r).values(), r.failure_kind.value if r.failure_kind else "", r.error or ""]
         )
     return buf.getvalue()
 
@@ -226,20 +228,31 @@ def _abbrev(r: CaseResult) -> str:
     return ", ".join(f"{n} x{names.count(n)}" for n in dict.fromkeys(names)) or "-"
 
 
+def _measures_md(r: CaseResult) -> str:
+    """success, SSM conflicts, min TTC, speed / limit and hard brakes as table cells ('-': not measured)."""
+    ssm, m = r.ssm, r.motion
+    ttc = "-" if ssm is None or ssm.min_ttc_s is None else f"{ssm.min_ttc_s:.2f}"
+    ratio = "-" if m is None or m.speed_limit_ratio is None else f"{m.speed_limit_ratio:.2f}"
+    return " | ".join([("yes" if success(r) else "no") if r.status is CaseStatus.SCORED else "-",
+                       "-" if ssm is None else str(ssm.conflicts), ttc, ratio,
+                       "-" if m is None else str(m.hard_brakes)])
+
+
 def to_markdown(results: list[CaseResult], summary: RunSummary, agent: str) -> str:
     """A per-case table followed by the run summary."""
     lines = [
         f"# Results: agent `{agent}`",
         "",
-        "| case | status | end | DS | RC | IS | infractions | route [m] | sim [s] |",
-        "|---|---|---|---:|---:|---:|---|---:|---:|",
+        "| case | status | end | DS | RC | IS | infractions | route [m] | sim [s] | success | SSM conflicts "
+        "| min TTC [s] | speed / limit | hard brakes |",
+        "|---|---|---|---:|---:|---:|---|---:|---:|---|---:|---:|---:|---:|",
     ]
     for r in results:
         end = r.end_reason.value if r.end_reason else ""
         status = f"{r.status.value} ({r.failure_kind.value})" if r.failure_kind else r.status.value
         lines.append(
             f"| {r.case_id} | {status} | {end} | {r.ds:.1f} | {r.rc:.1f} | {r.is_:.1f} | {_abbrev(r)} "
-            f"| {r.route_length_m:.0f} | {r.sim_time_s:.0f} |"
+            f"| {r.route_length_m:.0f} | {r.sim_time_s:.0f} | {_measures_md(r)} |"
         )
     lines += ["", summary_markdown(summary), ""]
     return "\n".join(lines)
@@ -257,5 +270,15 @@ def summary_markdown(s: RunSummary) -> str:
         f"IS {s.is_mean:.1f} ± {s.is_std:.1f} · {s.km_driven:.2f} km driven · infractions/km: {per_km} · "
         f"fallbacks {100 * s.fallback_rate:.1f}% of {s.decisions} decisions "
         f"(unparsable replies {100 * s.parse_failure_rate:.1f}%){escalated} · decision p50 "
-        f"{s.decision_latency_ms_p50:.0f} ms{cache}"
+        f"{s.decision_latency_ms_p50:.0f} ms{cache} · success {100 * s.success_rate:.0f}%{_beyond_ds(s)}"
     )
+
+
+def _beyond_ds(s: RunSummary) -> str:
+    """SSM conflicts per km and speed / limit, where the run measured them."""
+    out = ""
+    if s.ssm_conflicts_per_km is not None:
+        out += f" · SSM conflicts/km {s.ssm_conflicts_per_km:.2f}"
+    if s.speed_limit_ratio_mean is not None:
+        out += f" · speed/limit {s.speed_limit_ratio_mean:.2f}"
+    return out

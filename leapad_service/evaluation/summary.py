@@ -6,6 +6,7 @@ from collections import Counter
 
 import numpy as np
 
+from leapad_service.evaluation.metrics import success
 from leapad_service.schemas import CaseResult, CaseStatus, InfractionType, RunSummary
 
 #: a run whose fallbacks answer more than this share of its decisions is not measuring its agent
@@ -36,6 +37,10 @@ def summarize(results: list[CaseResult]) -> RunSummary:
     fallbacks = sum(r.fallbacks for r in scored)
     parse_failures = sum(r.parse_failures for r in scored)
     escalations = sum(r.escalations for r in scored)
+    with_ssm = [r.ssm for r in scored if r.ssm is not None]
+    ssm_conflicts = sum(s.conflicts for s in with_ssm)
+    ratios = [r.motion.speed_limit_ratio for r in scored if r.motion and r.motion.speed_limit_ratio is not None]
+    hard_brakes = [r.motion.hard_brakes for r in scored if r.motion]
     return RunSummary(
         cases=len(results), scored=len(scored), failed=len(results) - len(scored),
         ds_mean=round(float(ds.mean()), 3), ds_std=round(float(ds.std()), 3),
@@ -48,6 +53,11 @@ def summarize(results: list[CaseResult]) -> RunSummary:
         parse_failure_rate=round(parse_failures / decisions, 4) if decisions else 0.0,
         escalations=escalations, escalation_rate=round(escalations / decisions, 4) if decisions else 0.0,
         decision_latency_ms_p50=round(float(np.median([r.decision_latency_ms_p50 for r in scored])), 4),
+        success_rate=round(sum(success(r) for r in scored) / len(scored), 4),
+        ssm_conflicts=ssm_conflicts,
+        ssm_conflicts_per_km=round(ssm_conflicts / km, 4) if with_ssm and km > 0 else None,
+        speed_limit_ratio_mean=round(float(np.mean(ratios)), 4) if ratios else None,
+        hard_brakes_per_km=round(sum(hard_brakes) / km, 4) if hard_brakes and km > 0 else None,
     )
 
 

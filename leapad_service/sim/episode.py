@@ -5,17 +5,20 @@ from __future__ import annotations
 import logging
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
 from leapad_service.config import Settings
-from leapad_service.schemas import CaseResult, CaseSpec, CaseStatus, Decision, EndReason, Frame
+from leapad_service.schemas import CaseResult, CaseSpec, CaseStatus, Decision, EndReason, Frame, SSMResult
 from leapad_service.sim.agent import Agent
 from leapad_service.sim.executor import ActionExecutor
 from leapad_service.sim.history import HistoryQueue, ReflectionEvent, ending_event
-from leapad_service.sim.launch import follow_ego
+from leapad_service.sim.launch import finish_case, follow_ego
+from leapad_service.sim.motion import MotionRecorder, motion_metrics
 from leapad_service.sim.noise import PerceptionNoise
 from leapad_service.sim.scoring import ScoreKeeper, route_timeout_s
+from leapad_service.sim.ssm import read_ssm, ssm_file
 from leapad_service.sim.tracking import DetectionTracker
 from leapad_service.sim.world import SumoWorld
 
@@ -35,6 +38,20 @@ class EpisodeOutput:
     steps: int = 0  #: simulation steps under the agent's control
     loop_wall_s: float = 0.0  #: wall time of those steps, agent and scoring included
     loop_cpu_s: float = 0.0  #: this process's CPU time over them (SUMO's included: libsumo runs in-process)
+
+
+def surrogate_safety(spec: CaseSpec, settings: Settings, seed: int) -> SSMResult | None:
+    """The episode's SSM figures (None with the device off): closes the simulation, so SUMO writes its SSM
+    output, and reads it; a temporary output (no run directory) is removed once read."""
+    cfg = settings.ssm
+    if not cfg.enabled:
+        return None
+    finish_case()
+    path = ssm_file(cfg, spec.case_id, seed)
+    result = read_ssm(path, spec.ego_id, cfg, relative_to=Path(cfg.dir).parent if cfg.dir else None)
+    if not cfg.dir:
+        path.unlink(missing_ok=True)
+    return result
 
 
 def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> EpisodeOutput:
@@ -64,6 +81,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
     executor = ActionExecutor(settings, setup.limits)
     executor.reset(world.speed)
     frames: list[Frame] = []
+    motion = MotionRecorder(setup.time)
     latencies: list[float] = []
     history = HistoryQueue()
     events: list[ReflectionEvent] = []
@@ -117,15 +135,20 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
                 scorer.lost()
             break
         facts = world.facts()
+        motion.add(facts.time, facts.speed, world.heading)
         for infraction in scorer.update(facts):
             log.info("infraction at t=%.1f s: %s %s", infraction.time, infraction.type.value, infraction.other_id or "")
             if history.frames:  # only agents that describe scenes leave something to reflect on
                 events.append(ReflectionEvent(case=str(spec.path), case_id=spec.case_id, case_hash=spec.case_hash,
                                               infraction=infraction,
                                               progress_m=facts.progress_m, history=history.snapshot()))
+        motion.reached(facts.time, scorer.rc)
         if scorer.end_reason is not None:
             break
     loop_wall, loop_cpu = time.perf_counter() - loop0, time.process_time() - cpu0
+    sim_time = world.time() - setup.time
+    motion.reached(world.time(), scorer.rc)  # an arrival completes the route after the last recorded step
+    ssm = surrogate_safety(spec, settings, seed)
     if scorer.end_reason in (EndReason.BLOCKED, EndReason.TIMEOUT) and not scorer.infractions:
         # a failure without an infraction teaches too: the wait and what the others did meanwhile (after an
         # infraction, standing is its consequence, and the infraction's own event is what to learn from)
@@ -140,13 +163,15 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
         end_reason=scorer.end_reason,
         ds=round(scorer.driving_score, 4), rc=round(scorer.rc, 4), is_=round(scorer.infraction_score * 100.0, 4),
         infractions=scorer.infractions, route_length_m=round(route_length, 2),
-        sim_time_s=round(world.time() - setup.time, 2), wall_time_s=round(time.perf_counter() - wall0, 3),
+        sim_time_s=round(sim_time, 2), wall_time_s=round(time.perf_counter() - wall0, 3),
         decisions=len(frames), fallbacks=fallbacks, escalations=sum(1 for f in frames if f.escalated),
         decision_latency_ms_mean=round(float(lat.mean()), 4),
         decision_latency_ms_p50=round(float(np.percentile(lat, 50)), 4),
         decision_latency_ms_p99=round(float(np.percentile(lat, 99)), 4),
         cache_lookups=sum(1 for f in frames if f.cache_hit is not None),
         cache_hits=sum(1 for f in frames if f.cache_hit),
+        ssm=ssm, motion=motion_metrics(motion, distance_m=scorer.rc / 100.0 * route_length, duration_s=sim_time,
+                                       speed_limit=setup.speed_limit),
     )
     log.info("episode end: %s after %.1f s, DS %.1f (RC %.1f, IS %.1f), %d infractions, %d decisions, %d fallbacks, "
              "wall %.1f s", result.end_reason.value if result.end_reason else "?", result.sim_time_s, result.ds,

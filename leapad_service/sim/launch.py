@@ -9,7 +9,8 @@ and a case may come from an upload. The loop writes the command line itself from
 resolved (network, routes, additional files, begin) plus the config's options that only shape the simulation
 (:data:`KEPT_OPTIONS`: end, teleports, insertion, pedestrians, routing, ...). Every other option (outputs,
 ``log``, ``save-configuration``, ``output-prefix``, GUI settings, weight files) is dropped, and the dropped
-names are logged.
+names are logged. The one output SUMO writes is the loop's own: the ego's SSM device (``Settings.ssm``, see
+:mod:`.ssm`) into the run's own directory, complete once :func:`finish_case` has closed the simulation.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from leapad_service.config import Settings
 from leapad_service.schemas import CaseSpec
 from leapad_service.sim.case import read_sumocfg
 from leapad_service.sim.case_files import CaseError
+from leapad_service.sim.ssm import device_options, ssm_file
 from leapad_service.sim.sumo_api import GUI, TRACI, libsumo
 
 log = logging.getLogger(__name__)
@@ -99,6 +101,7 @@ def sumo_args(spec: CaseSpec, settings: Settings, seed: int) -> list[str]:
         "--verbose", "false",
         "--duration-log.disable", "true",
         *(["--start", "--quit-on-end", "--delay", str(s.gui_delay_ms)] if GUI else []),
+        *(device_options(spec.ego_id, s.ssm, ssm_file(s.ssm, spec.case_id, seed)) if s.ssm.enabled else []),
         *s.sumo_extra_args,
     ]
 
@@ -113,6 +116,8 @@ def start_case(spec: CaseSpec, settings: Settings, seed: int) -> None:
         log.info("case %s: its config asks for %g s steps; the loop runs SUMO at %g s (LEAPAD_STEP_LENGTH)",
                  spec.case_id, spec.config_step_length, settings.step_length)
     args = sumo_args(spec, settings, seed)
+    if settings.ssm.enabled:  # SUMO creates the file, not its folder
+        ssm_file(settings.ssm, spec.case_id, seed).parent.mkdir(parents=True, exist_ok=True)
     try:
         if _started:
             libsumo.load(args)
@@ -123,6 +128,15 @@ def start_case(spec: CaseSpec, settings: Settings, seed: int) -> None:
         raise CaseError(f"SUMO could not load {spec.path}: {exc}") from exc
     if spec.ego_route:
         add_ego(spec, settings)
+
+
+def finish_case() -> None:
+    """Close this process's simulation, so that SUMO writes out what it holds back until then (the SSM device's
+    conflicts); the next :func:`start_case` starts a new one, which costs about what a reload does."""
+    global _started
+    if _started:
+        libsumo.close()
+        _started = False
 
 
 def add_ego(spec: CaseSpec, settings: Settings) -> None:

@@ -21,8 +21,10 @@ from leapad_service.sim.sensors import OBJECT_VARS, Sensors
 from leapad_service.sim.sumo_api import libsumo
 from leapad_service.sim.sumo_ids import is_internal
 
-#: what every step needs; the rest of the ego's state is read only at decision steps or on events
-_EGO_VARS = (libsumo.VAR_SPEED, libsumo.VAR_LANE_ID, libsumo.VAR_LANEPOSITION, libsumo.VAR_ROUTE_INDEX)
+#: what every step needs (the heading for the comfort figures, sim/motion.py); the rest of the ego's state is
+#: read only at decision steps or on events
+_EGO_VARS = (libsumo.VAR_SPEED, libsumo.VAR_LANE_ID, libsumo.VAR_LANEPOSITION, libsumo.VAR_ROUTE_INDEX,
+             libsumo.VAR_ANGLE)
 #: speed mode with every check off (sumo-notes): the agent alone keeps the ego safe
 UNSAFE_SPEED_MODE = 32
 #: lane-change mode with SUMO's own lane changing off; only the executor's requests happen
@@ -144,6 +146,7 @@ class SumoWorld:
             libsumo.VAR_LANE_ID: v.getLaneID(self.ego),
             libsumo.VAR_LANEPOSITION: v.getLanePosition(self.ego),
             libsumo.VAR_ROUTE_INDEX: v.getRouteIndex(self.ego),
+            libsumo.VAR_ANGLE: v.getAngle(self.ego),
         }
 
     # --- per-step reading ------------------------------------------------------------------------------------
@@ -172,6 +175,12 @@ class SumoWorld:
         """The ego's speed after the last step [m/s]."""
         speed: float = self._state[libsumo.VAR_SPEED]
         return speed
+
+    @property
+    def heading(self) -> float:
+        """The ego's heading after the last step (SUMO's: 0 = north, clockwise) [deg]."""
+        angle: float = self._state[libsumo.VAR_ANGLE]
+        return angle
 
     def facts(self) -> StepFacts:
         """What scoring needs from the last step (call after :meth:`ego_present` returned True).
