@@ -158,7 +158,7 @@ def render_comparison(cmp: Comparison, *, all_cases: bool = False) -> str:
     lines += ["", f"per route ({len(cmp.cases) - len(listed)} with the same DS and outcome not listed; --all lists "
                   "them):" if not all_cases else "per route:"]
     if listed:
-        name = max(len(c.a.case_id) for c in listed)
+        name = max(len("case"), *(len(c.a.case_id) for c in listed))
         lines.append(f"{'case':<{name}}  seed  {'DS A':>6}  {'DS B':>6}  {'B - A':>7}  A end -> B end, changes")
         for c in listed:
             ends = f"{c.a.end_reason.value if c.a.end_reason else '-'} -> {c.b.end_reason.value if c.b.end_reason else '-'}"

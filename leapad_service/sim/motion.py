@@ -48,7 +48,7 @@ class MotionRecorder:
 
 def _braking_events(accel: np.ndarray) -> int:
     """Maximal runs of consecutive steps decelerating harder than :data:`HARD_BRAKE`."""
-    hard = accel < -HARD_BRAKE
+    hard = accel < -HARD_BRAKE - 1e-9  # braking at the threshold itself is not over it, float noise aside
     if not hard.size:
         return 0
     return int(hard[0]) + int(np.count_nonzero(hard[1:] & ~hard[:-1]))
