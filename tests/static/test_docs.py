@@ -34,6 +34,7 @@ def test_the_readme_is_short_and_keeps_its_two_commands():
     first, second = (b.split("\n```", 1)[0].strip() for b in blocks)
     assert first.endswith(".venv/bin/leapad demo") and "lock/run.txt" in first
     assert second in (ROOT / ".ci/run").read_text().splitlines()
+    assert (lines[25], lines[32]) == (first, second)  # README lines 26 and 33, where they have always been
 
 
 def test_the_readme_has_no_dated_notes_or_commit_hashes():
@@ -149,3 +150,63 @@ def test_the_results_generator_renders_a_run_folder_and_names_missing_data(tmp_p
     assert tables.render_file(data / "summary.md").endswith("\n\n| agent | DS |\n|---|---:|\n| sumo | 100.0 |\n")
     with pytest.raises(tables.ResultsDataError, match="does not exist"):
         tables.render_file(data / "nothing.md")
+
+
+def _leapad_invocations(text: str) -> list[str]:
+    """Every `leapad ...` command in the bash and text blocks of a page (ENV=... prefixes dropped, a command cut
+    at the shell's | && ; &)."""
+    blocks = re.findall(r"^```(?:bash|text)\n(.*?)^```$", text, flags=re.M | re.S)
+    found = []
+    for block in blocks:
+        for line in block.replace("\\\n", " ").splitlines():
+            line = re.sub(r"(^|\s)#.*", "", line)  # a comment starts a word (an edge id may hold a '#')
+            for part in re.split(r"\|\||&&|[|;&)]|\$\(|\bdo\b", line):
+                words = part.split()
+                while words and re.match(r"^[A-Z_][A-Z0-9_]*=", words[0]):
+                    words.pop(0)
+                if words and words[0] in ("leapad", ".venv/bin/leapad"):
+                    found.append(" ".join(words))
+    return found
+
+
+def _command_problems(command: str) -> list[str]:
+    """What is wrong with one `leapad ...` command line: a sub-command or an option the CLI does not have."""
+    import typer
+
+    from leapad_service.cli.main import app
+
+    words = [w.strip("'\"") for w in command.split()[1:]]
+    cmd = typer.main.get_command(app)  # typer's own (vendored) click: a group is what has sub-commands
+    while hasattr(cmd, "commands") and words:
+        group_options = {opt: p for p in cmd.params for opt in p.opts}
+        if words[0] in group_options:  # `leapad --log-level INFO eval ...`
+            takes_value = not getattr(group_options[words.pop(0)], "is_flag", False)
+            del words[:takes_value]
+            continue
+        if words[0].startswith("-"):
+            break
+        name = words.pop(0)
+        if name not in cmd.commands:
+            return [f"no command {name!r}"]
+        cmd = cmd.commands[name]
+    known = {opt for p in cmd.params for opt in (*p.opts, *p.secondary_opts)} | {"--help"}
+    return [f"{cmd.name} has no option {w}" for w in words
+            if w.startswith("--") and w != "--" and w.split("=", 1)[0] not in known]
+
+
+def test_the_command_check_catches_typos():
+    assert _command_problems("leapad eval x --agnet sumo") == ["eval has no option --agnet"]
+    assert _command_problems("leapad memory serch q") == ["no command 'serch'"]
+    assert _command_problems("leapad --log-level INFO eval x --agent sumo --no-gate --out=runs/x") == []
+    assert _leapad_invocations("```bash\nA=1 B=2 leapad agents  # x\nfor S in 1; do leapad eval y --seed $S; done\n```\n") == [
+        "leapad agents", "leapad eval y --seed $S"]
+
+
+def test_every_leapad_command_in_the_docs_names_real_subcommands_and_options():
+    problems, checked = [], 0
+    for page in [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]:
+        for command in _leapad_invocations(page.read_text()):
+            problems += [f"{page.name}: `{command}`: {p}" for p in _command_problems(command)]
+            checked += 1
+    assert checked > 50
+    assert problems == []
