@@ -8,11 +8,11 @@ from fastapi import APIRouter, FastAPI
 from fastapi.responses import RedirectResponse
 from fastapi.staticfiles import StaticFiles
 
-from leapad_service.dashboard import auth, memory_pages, run_pages
+from leapad_service.dashboard import auth, leaderboard_pages, memory_pages, run_pages
 from leapad_service.dashboard.web import DashboardContext, LoginRequired, PageError, login_required, page_error
 
 router = APIRouter(prefix="/admin", include_in_schema=False)
-for _part in (auth, memory_pages, run_pages):
+for _part in (auth, memory_pages, run_pages, leaderboard_pages):
     router.include_router(_part.router)
 
 

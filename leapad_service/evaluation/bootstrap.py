@@ -29,11 +29,15 @@ class Interval:
     high: float | None
     n: int
 
-    def text(self, digits: int = 1) -> str:
-        """``87.5 [80.1, 93.2]``, or the mean alone where there is no interval."""
+    def text(self, digits: int = 1, signed: bool = False) -> str:
+        """``87.5 [80.1, 93.2]`` (``signed``, for a difference: ``+2.5 [-1.0, +6.0]``), the mean alone where there is
+        no interval, ``-`` where there are no values."""
+        if self.n == 0:
+            return "-"
+        fmt = f"{{:{'+' if signed else ''}.{digits}f}}"
         if self.low is None or self.high is None:
-            return f"{self.mean:.{digits}f}"
-        return f"{self.mean:.{digits}f} [{self.low:.{digits}f}, {self.high:.{digits}f}]"
+            return fmt.format(self.mean)
+        return f"{fmt.format(self.mean)} [{fmt.format(self.low)}, {fmt.format(self.high)}]"
 
 
 def _acceleration(jackknife: np.ndarray) -> float:

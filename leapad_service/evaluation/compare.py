@@ -118,15 +118,6 @@ def compare(a: RunSet, b: RunSet, expert: RunSet | None = None, *, resamples: in
     )
 
 
-def _interval(i: Interval, digits: int, signed: bool = False) -> str:
-    if i.n == 0:
-        return "-"
-    fmt = f"{{:{'+' if signed else ''}.{digits}f}}"
-    if i.low is None or i.high is None:
-        return fmt.format(i.mean)
-    return f"{fmt.format(i.mean)} [{fmt.format(i.low)}, {fmt.format(i.high)}]"
-
-
 def _names(cases: list[CaseDiff], most: int = 4) -> str:
     shown = ", ".join(c.a.case_id + (f"@{c.a.seed}" if len({d.a.seed for d in cases}) > 1 else "")
                       for c in cases[:most])
@@ -147,8 +138,8 @@ def render_comparison(cmp: Comparison, *, all_cases: bool = False) -> str:
     for r in cmp.rows:
         m = r.metric
         better = "higher" if m.higher_is_better else "lower"
-        lines.append(f"{f'{m.label} [{m.unit}]':<{width}}  {_interval(r.a, m.digits):<22}  "
-                     f"{_interval(r.b, m.digits):<22}  {_interval(r.diff, m.digits, signed=True)}"
+        lines.append(f"{f'{m.label} [{m.unit}]':<{width}}  {r.a.text(m.digits):<22}  "
+                     f"{r.b.text(m.digits):<22}  {r.diff.text(m.digits, signed=True)}"
                      f"  ({better} is better, n={r.diff.n})")
     changes = [f"{c.value} {len(cmp.changed(c))} ({_names(cmp.changed(c))})" for c in Change if cmp.changed(c)]
     lines += ["", "outcome changes: " + ("; ".join(changes) if changes else "none")]

@@ -5,11 +5,10 @@ import pytest
 
 from leapad_service.evaluation.bootstrap import bootstrap_mean
 from leapad_service.evaluation.compare import Change, changes_of, compare, render_comparison
-from leapad_service.evaluation.run_sets import RunSet, RunSetError, load_run_set
 from leapad_service.evaluation.results import ResultsStore, RunHeader
+from leapad_service.evaluation.run_sets import RunSet, RunSetError, load_run_set
 from leapad_service.schemas import (
     CaseResult,
-    CaseStatus,
     EndReason,
     Infraction,
     InfractionType,
