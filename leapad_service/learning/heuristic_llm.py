@@ -5,15 +5,19 @@ from __future__ import annotations
 from pathlib import Path
 from typing import ClassVar
 
+import numpy as np
+
 from leapad_service.config import Settings
 from leapad_service.decision.analytic.rules import RuleReasoner
+from leapad_service.learning.features import ACTION_INDEX, ACTIONS
 from leapad_service.learning.lm.runtime import LMRunner
 from leapad_service.learning.lm.shots import ShotIndex
+from leapad_service.learning.memory_mix import MixConfig, mix
 from leapad_service.learning.retrieval import EmbeddingCache, resolve_key, scene_key
 from leapad_service.learning.train import CheckpointError
 from leapad_service.memory.bank import MemoryBank, SampleFilter
 from leapad_service.perception.scene import SceneBuilder
-from leapad_service.schemas import CaseSpec, Decision, Observation, SceneDescription
+from leapad_service.schemas import CaseSpec, Decision, Observation, SampleSource, SceneDescription
 
 #: the reason every unparsable reply's fallback starts with (the run summary counts them)
 PARSE_FAILURE = "unparsable heuristic-lm reply"
@@ -45,6 +49,9 @@ class LanguageModelHeuristicAgent:
         self.encoder = bank.encoder
         bank.close()
         self.shots = hs.shots
+        #: ordinary memories reach the LM through its prompt; a close correction also gets its share of the decision
+        self.mix = MixConfig(close=hs.lm_correction_close, weight=0.0,
+                             correction_weight=hs.correction_weight if hs.memory_mix else 0.0)
         self.scenes = SceneBuilder(settings.perception)
         self.rules = RuleReasoner(settings.analytic.rules, settings.v_max, settings.scoring.stop_sign_zone_m)
         self._embed = EmbeddingCache(self.encoder)
@@ -72,9 +79,29 @@ class LanguageModelHeuristicAgent:
             decision = Decision(action=answer.action, reasoning=f"{answer.reasoning}\nMemories: {used}.",
                                 memories=[s.memory_id for s in answer.shots_used if s.memory_id is not None],
                                 backend=self.name, model=self.runner.name, prompt_id=self.runner.prompt_id)
+            probs = answer.generation.action_probs if answer.generation is not None else None
+            if probs is not None:
+                self._mix_corrections(decision, probs, hits)
         else:
             decision = self.rules.decide(scene)
             decision.fallback = f"{PARSE_FAILURE}: {answer.error}: {answer.reply[:80]!r}" if answer.generation \
                 else f"heuristic-lm: {answer.error}"
         decision.scene = scene
         return decision
+
+    def _mix_corrections(self, decision: Decision, probs: dict[str, float], hits: list[tuple[int, float]]) -> None:
+        """The model's distribution at the decision slot, with the close reflection corrections among its shots
+        mixed in (``memory_mix``): a correction the prompt carries but the model's prior outvotes still decides."""
+        p_model = np.array([probs.get(a.value, 0.0) for a in ACTIONS])
+        # a lane change is no action of the distribution: such a memory takes no part
+        voting = [(self.memory.samples[r], sim) for r, sim in hits if self.memory.samples[r].decision in ACTION_INDEX]
+        samples = [smp for smp, _ in voting]
+        mixed = mix(p_model, np.array([ACTION_INDEX[smp.decision] for smp in samples], dtype=np.int64),
+                    np.array([sim for _, sim in voting]),
+                    np.array([smp.source is SampleSource.REFLECTION for smp in samples], dtype=bool), self.mix)
+        action = ACTIONS[int(mixed.probs.argmax())]
+        decision.confidence = round(float(mixed.probs.max()), 4)
+        decision.memory_shares = {int(s.id): round(float(w), 4) for s, w in zip(samples, mixed.shares) if w > 0}
+        if action is not decision.action:
+            decision.model_action, decision.action = decision.action, action
+            decision.reasoning += f"\nA close correction decided: {action.value} instead of {decision.model_action.value}."

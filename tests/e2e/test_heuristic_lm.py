@@ -30,7 +30,7 @@ def test_built_then_fine_tuned_then_driving(small_bank, constructed_cases, tmp_p
     assert meta["kind"] == "leapad-heuristic-lm" and meta["max_new_tokens"] > meta["training"]["reply_tokens_max"]
     out = tmp_path / "eval"
     cli("eval", constructed_cases["clean"], "--agent", "heuristic-lm", "--model", tmp_path / "sft", "--memory",
-        bank.cfg.url, "--shots", 2, "--out", out)
+        bank.cfg.url, "--shots", 2, "--out", out, "--no-gate")
     run = json.loads((out / "results.json").read_text())
     case = run["cases"][0]
     assert case["status"] == "scored" and case["decisions"] > 0
@@ -47,3 +47,17 @@ def test_built_then_fine_tuned_then_driving(small_bank, constructed_cases, tmp_p
     assert all(f["memories"] == [int(m) for m in re.findall(r"#(\d+) \(", f["reasoning"].rsplit("Memories: ", 1)[1])]
                for f in parsed)
     assert all(f["memories"] == [] for f in frames if f["fallback"])
+    # the model's own distribution at the decision slot: its confidence in what it chose
+    assert all(0.0 < f["confidence"] <= 1.0 for f in parsed) and not any(f["escalated"] for f in frames)
+
+    # the same model behind the gate: what it is unsure of, or what breaks a hard constraint, System II decides
+    gated = tmp_path / "gated"
+    cli("eval", constructed_cases["clean"], "--agent", "heuristic-lm", "--model", tmp_path / "sft", "--memory",
+        bank.cfg.url, "--shots", 2, "--out", gated, "--no-learn")
+    frames = [json.loads(line) for f in (gated / "frames").iterdir() for line in f.read_text().splitlines()]
+    escalated = [f for f in frames if f["escalated"]]
+    assert all(f["escalation"] and f["proposal"] and f["backend"] != "heuristic-lm" for f in escalated)
+    assert all(f["backend"] == "heuristic-lm" or f["fallback"] or f["escalated"] for f in frames)
+    summary = json.loads((gated / "results.json").read_text())["summary"]
+    assert summary["escalations"] == len(escalated)
+    assert summary["escalation_rate"] == pytest.approx(len(escalated) / len(frames), abs=1e-4)

@@ -14,6 +14,7 @@ the heading is still unparsable and counted as a fallback."""
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 
@@ -36,6 +37,12 @@ def action_tokens(tokenizer) -> dict[int, list[int]] | None:
     return firsts if len(firsts) == len(_ACTIONS) else None
 
 
+def action_names(tokenizer, actions: dict[int, list[int]]) -> dict[int, str]:
+    """Each meta-action's first token -> the action's name."""
+    by_seq = {tuple(tokenizer(a, add_special_tokens=False)["input_ids"]): a for a in _ACTIONS}
+    return {first: by_seq[tuple(seq)] for first, seq in actions.items()}
+
+
 def decision_complete(text: str) -> bool:
     """True once the reply holds ``## Decision`` and a whole word after it (a meta-action, or any word that
     whitespace ends: more tokens cannot make it parse)."""
@@ -53,6 +60,8 @@ class Generation:
     new_tokens: int
     stopped: str  #: "decision", "eos" or "budget"
     forward_passes: int = 0  #: model calls after the prompt's (fewer than new tokens where drafts were kept)
+    #: the model's distribution over the meta-actions at the decision slot (None where it was decoded freely)
+    action_probs: dict[str, float] | None = None
 
 
 class _LeanModel:
@@ -136,6 +145,8 @@ class GreedyDecoder:
         self._lm = _LeanModel(self.fast) if self.fast is not None else _HFModel(model)
         self._ids: list[int] = []
         self._actions = action_tokens(tokenizer)
+        self._names = action_names(tokenizer, self._actions) if self._actions is not None else {}
+        self._probs: dict[str, float] | None = None
         self._raw = getattr(tokenizer, "backend_tokenizer", None)
         self._decoded: tuple[int, str] = (0, "")
 
@@ -143,11 +154,11 @@ class GreedyDecoder:
         """Greedy reply to a prompt's token ids (chat template applied)."""
         import torch
 
-        self._decoded = (0, "")
+        self._decoded, self._probs = (0, ""), None
         with torch.inference_mode():
             new, reused, stopped, passes = self._run(ids)
         return Generation(self.tokenizer.decode(new, skip_special_tokens=True).strip(), len(ids), reused, len(new),
-                          stopped, passes)
+                          stopped, passes, self._probs)
 
     def _text(self, new: list[int]) -> str:
         """The reply so far, for the stop checks: the tokenizer's own decoder where it has one (the
@@ -161,7 +172,12 @@ class GreedyDecoder:
     def _step_done(self, new: list[int], logits) -> str | None:
         """Append the next token(s) chosen from ``logits``; the reason to stop, if any."""
         if self._actions is not None and _SLOT.search(self._text(new)):
-            first = max(self._actions, key=lambda t: float(logits[t]))
+            scores = {t: float(logits[t]) for t in self._actions}
+            first = max(scores, key=lambda t: scores[t])
+            top = scores[first]
+            weights = {t: math.exp(v - top) for t, v in scores.items()}
+            total = sum(weights.values())
+            self._probs = {self._names[t]: w / total for t, w in weights.items()}
             new.extend(self._actions[first])
             return "decision"
         token = int(logits.argmax())
