@@ -3,11 +3,13 @@
 1. the Analytic Process drives the training towns' short routes and fills a memory bank, while the SUMO
    expert, always-ac and the Analytic Process are scored on the test town (one pool of workers for all);
 2. the Heuristic Process is distilled from the bank, once per training seed (in parallel);
-3. each seed's heuristic is scored on the test town;
-4. its accidents on the *reflection routes* (every other test route) are reflected on, a queue job each;
-5. each seed's model is fine-tuned on the grown bank (in parallel);
-6. it is scored again on the routes whose accidents were corrected (in-sample) and on the other test routes,
-   which no reflection touched (held-out); the table, the lift and a PNG say what came of it.
+3. each seed's heuristic is scored alone (no gate) on the test town;
+4. its failures on the *reflection routes* (every other test route: infractions, blocked endings, timeouts) are
+   reflected on, a queue job each, and the corrections go into the bank;
+5. the same models, not retrained, are scored again with the grown memory on the routes whose failures were
+   corrected (in-sample) and on the other test routes, which no reflection touched (held-out);
+6. each seed's heuristic is scored behind the gate to System II on the test town (the share of decisions the
+   Analytic Process took over is reported); the table, the lift and a PNG say what came of it.
 
 Stages whose inputs cannot change between runs (the accumulated bank, the reference agents' results) are
 taken from a content-addressed cache (``demo_cache``) when it holds them; everything learned is recomputed.
@@ -42,7 +44,6 @@ from leapad_service.sim.history import ReflectionEvent
 
 TEST_TOWN = "grid_signals"
 REFERENCE_AGENTS = ("sumo", "always-ac", "analytic")
-FINE_TUNE_EPOCHS = 4
 
 
 def training_cases() -> list[str]:
@@ -118,9 +119,10 @@ class Demo:
         self.data = data
         self.timings: dict[str, float] = {}
 
-    def heuristic_settings(self, model: Path) -> Settings:
-        """The working bank and ``model`` for the heuristic."""
-        data = {**self.data, "heuristic": {**self.data["heuristic"], "model": str(model)}}
+    def heuristic_settings(self, model: Path, gate: bool = False) -> Settings:
+        """The working bank and ``model`` for the heuristic, behind the gate to System II or alone."""
+        data = {**self.data, "heuristic": {**self.data["heuristic"], "model": str(model)},
+                "gate": {**self.data["gate"], "enabled": gate}}
         return Settings(**data)
 
     def _timed(self, name: str, t0: float) -> None:
@@ -173,7 +175,8 @@ class Demo:
 
     # --- 3./6. the heuristic per seed ---------------------------------------------------------------------------
     def drive_heuristic(self, label: str, models: dict[int, Path], cases: list[str], name: str,
-                        events: dict[int, list[ReflectionEvent]] | None = None) -> dict[int, ResultsStore]:
+                        events: dict[int, list[ReflectionEvent]] | None = None,
+                        gate: bool = False) -> dict[int, ResultsStore]:
         t0 = time.perf_counter()
         jobs = []
         for seed, model in models.items():
@@ -183,15 +186,15 @@ class Demo:
                 if events is not None:
                     events[seed].extend(o.events)
 
-            jobs.append(EvalJob(cases, "heuristic", self.out / f"{name}-seed{seed}", self.heuristic_settings(model),
-                                on_output=collect))
+            jobs.append(EvalJob(cases, "heuristic", self.out / f"{name}-seed{seed}",
+                                self.heuristic_settings(model, gate), on_output=collect))
         done = evaluate_many(jobs, workers=self.workers, progress=self.progress, desc=label)
         self._timed(label, t0)
         return {seed: store for seed, (store, _) in zip(models, done)}
 
     # --- 4. reflection --------------------------------------------------------------------------------------
     def reflect(self, events: dict[int, list[ReflectionEvent]], routes: list[str]) -> tuple[dict, set[str]]:
-        """Queue a job per accident on ``routes`` (in a fixed order) and run them all; returns the job counts
+        """Queue a job per failure on ``routes`` (in a fixed order) and run them all; returns the job counts
         and the case hashes that received corrections."""
         t0 = time.perf_counter()
         selected = set(routes)
@@ -244,11 +247,11 @@ class Demo:
         echo(f"    {metrics[seeds[0]]['parameters']} parameters; validation accuracy (3 shots) per seed: "
              + ", ".join(f"{a:.3f}" for a in acc))
 
-        echo("3/6 scoring each seed's Heuristic Process on the test town")
+        echo("3/6 scoring each seed's Heuristic Process alone (no gate) on the test town")
         events: dict[int, list[ReflectionEvent]] = {s: [] for s in seeds}
         before = self.drive_heuristic("heuristic", models, test_cases, "heuristic-before", events)
 
-        echo(f"4/6 reflecting on the heuristic's accidents on the {len(reflect_routes)} reflection routes "
+        echo(f"4/6 reflecting on the heuristic's failures on the {len(reflect_routes)} reflection routes "
              "(a queue job each)")
         counts, corrected_hashes = self.reflect(events, reflect_routes)
         corrected = [c for c in reflect_routes if ids[c][1] in corrected_hashes]
@@ -257,23 +260,22 @@ class Demo:
         bank.close()
         echo(f"    reflection jobs {counts}; {reflected} corrected samples on {len(corrected)} routes")
 
-        echo("5/6 fine-tuning each seed's model on the grown bank")
-        tuned = {s: out / "heuristic-reflected" / f"seed{s}" for s in seeds}
-        self.train("fine-tune", {s: (tuned[s], TrainConfig(seed=s, init_from=str(models[s]),
-                                                            epochs=FINE_TUNE_EPOCHS)) for s in seeds})
+        echo(f"5/6 scoring the same models, not retrained, with the grown memory on the {len(corrected)} corrected "
+             f"routes (in-sample) and the {len(held_out)} routes no reflection touched (held-out)")
+        after = self.drive_heuristic("heuristic after reflection", models, corrected + held_out, "heuristic-after")
 
-        echo(f"6/6 scoring the fine-tuned models on the {len(corrected)} corrected routes (in-sample) and the "
-             f"{len(held_out)} routes no reflection touched (held-out)")
-        after = self.drive_heuristic("heuristic after reflection", tuned, corrected + held_out, "heuristic-after")
+        echo("6/6 scoring each seed's Heuristic Process behind the gate to System II on the test town")
+        gated = self.drive_heuristic("heuristic with the gate", models, test_cases, "heuristic-gated", gate=True)
 
-        lines = self.report(base, before, after, corrected, held_out, reflect_routes, acc,
+        lines = self.report(base, before, after, gated, corrected, held_out, reflect_routes, acc,
                             (reflected, total, counts))
         self.timings["total"] = round(time.perf_counter() - t_all, 1)
         (out / "timings.json").write_text(json.dumps(self.timings, indent=2) + "\n")
         echo("    stage wall times [s]: " + ", ".join(f"{k} {v}" for k, v in self.timings.items()))
         return lines
 
-    def report(self, base, before, after, corrected, held_out, reflect_routes, acc, bank_counts) -> list[str]:
+    def report(self, base, before, after, gated, corrected, held_out, reflect_routes, acc,
+               bank_counts) -> list[str]:
         """Write ``summary.md`` and ``summary.png``; returns the summary's lines."""
         seeds, n = self.seeds, len(self.seeds)
         tag = "{" + ",".join(str(s) for s in seeds) + "}"
@@ -291,6 +293,10 @@ class Demo:
         rows.append(seed_row(f"heuristic after reflection (held-out: {len(held_out)} test-town routes no "
                              "reflection touched)", [_subset(after[s], held_out) for s in seeds],
                              f"heuristic-after-seed{tag}/results.md", "after reflection, held-out"))
+        gate_runs = [gated[s].summary() for s in seeds]
+        escalated = sum(r.escalations for r in gate_runs) / max(sum(r.decisions for r in gate_runs), 1)
+        rows.append(seed_row(f"heuristic with the gate (System II decided {100 * escalated:.1f}% of the decisions)",
+                             gate_runs, f"heuristic-gated-seed{tag}/results.md", "with the gate"))
         lifts.append(lift("held-out: routes no reflection touched", [_subset(before[s], held_out) for s in seeds],
                           [_subset(after[s], held_out) for s in seeds]))
         reflected, total, counts = bank_counts
@@ -299,12 +305,13 @@ class Demo:
                  f"mean over its routes; the other rows: mean ± std over routes. SUMO seed {self.settings.seed}. "
                  "Validation accuracy (3 shots) per training seed: " + ", ".join(f"{a:.3f}" for a in acc) + ".",
                  "", "Reflection lift (System I, DS mean ± std over the training seeds):", "", *lift_table(lifts), "",
-                 f"Reflection routes: every other test-town route ({len(reflect_routes)}); accidents on "
+                 f"Reflection routes: every other test-town route ({len(reflect_routes)}); failures on "
                  f"{len(corrected)} of them were corrected ({reflected} corrected samples, jobs "
                  f"{counts.get('done', 0)} done, {counts.get('failed', 0)} failed). Held-out: the other "
                  f"{len(held_out)} routes, never reflected on.",
+                 "The models were not retrained after reflection: the corrections reach them through memory.",
                  "", f"memory bank: memory/bank.db ({total} samples, {reflected} from reflection); models: "
-                     f"heuristic/seed{tag}, heuristic-reflected/seed{tag}; plot: summary.png"]
+                     f"heuristic/seed{tag}; plot: summary.png"]
         (self.out / "summary.md").write_text("\n".join(lines) + "\n")
         plot(rows, lifts, self.out / "summary.png")
         return lines
