@@ -19,7 +19,9 @@ def job_view(row, full: bool = False) -> dict:
     """A job as JSON (``full`` adds its history)."""
     out = {"id": row.id, "run_id": row.run_id, "case": row.case, "status": row.status, "attempts": row.attempts,
            "error": row.error, "result": row.result, "created_at": row.created_at.isoformat(),
-           "updated_at": row.updated_at.isoformat(), "event": row.event.get("infraction")}
+           "updated_at": row.updated_at.isoformat(),
+           # an infraction, or for a blocked or timed-out episode its ending
+           "event": row.event.get("infraction") or {k: row.event.get(k) for k in ("ending", "time", "waited_s")}}
     if full:
         out["history"] = row.event.get("history")
     return out
