@@ -14,7 +14,7 @@ from leapad_service.schemas import CaseResult, CaseSpec, CaseStatus, Decision, E
 from leapad_service.sim.agent import Agent
 from leapad_service.sim.executor import ActionExecutor
 from leapad_service.sim.history import HistoryQueue, ReflectionEvent, ending_event
-from leapad_service.sim.launch import finish_case, follow_ego
+from leapad_service.sim.launch import finish_case, follow_ego, ssm_measures
 from leapad_service.sim.motion import MotionRecorder, motion_metrics
 from leapad_service.sim.noise import PerceptionNoise
 from leapad_service.sim.scoring import ScoreKeeper, route_timeout_s
@@ -48,6 +48,12 @@ def surrogate_safety(spec: CaseSpec, settings: Settings, seed: int) -> SSMResult
         return None
     finish_case()
     path = ssm_file(cfg, spec.case_id, seed)
+    if not ssm_measures(spec.ego_id):
+        log.warning("no SSM figures for ego '%s': this process's SSM device is on the ego of its first episode "
+                    "(SUMO keeps the first --device.ssm.explicit of a process; a new worker process measures it)",
+                    spec.ego_id)
+        path.unlink(missing_ok=True)
+        return None
     result = read_ssm(path, spec.ego_id, cfg, relative_to=Path(cfg.dir).parent if cfg.dir else None)
     if not cfg.dir:
         path.unlink(missing_ok=True)

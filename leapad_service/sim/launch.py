@@ -30,6 +30,9 @@ from leapad_service.sim.sumo_api import GUI, TRACI, libsumo
 log = logging.getLogger(__name__)
 
 _started = False
+#: the ego SUMO's SSM device goes to in this process: libsumo (SUMO 1.28) reads --device.ssm.explicit at the first
+#: simulation of a process and keeps that list for every later one, so only this ego id can be measured here
+_ssm_ego: str | None = None
 _GUI_ZOOM = 600.0  #: percent; about 100 m around the ego in a default window
 
 
@@ -108,7 +111,7 @@ def sumo_args(spec: CaseSpec, settings: Settings, seed: int) -> list[str]:
 
 def start_case(spec: CaseSpec, settings: Settings, seed: int) -> None:
     """Start SUMO on ``spec`` in this process (or reload it) and add the ego if the loop adds it."""
-    global _started
+    global _started, _ssm_ego
     if settings.gui != GUI or (settings.gui or settings.traci) != TRACI:
         raise CaseError("the GUI and TraCI are chosen when the loop's modules are first imported: set "
                         "LEAPAD_GUI=true (as `leapad eval --gui` does) or LEAPAD_TRACI=true before")
@@ -118,6 +121,7 @@ def start_case(spec: CaseSpec, settings: Settings, seed: int) -> None:
     args = sumo_args(spec, settings, seed)
     if settings.ssm.enabled:  # SUMO creates the file, not its folder
         ssm_file(settings.ssm, spec.case_id, seed).parent.mkdir(parents=True, exist_ok=True)
+        _ssm_ego = spec.ego_id if _ssm_ego is None else _ssm_ego
     try:
         if _started:
             libsumo.load(args)
@@ -128,6 +132,12 @@ def start_case(spec: CaseSpec, settings: Settings, seed: int) -> None:
         raise CaseError(f"SUMO could not load {spec.path}: {exc}") from exc
     if spec.ego_route:
         add_ego(spec, settings)
+
+
+def ssm_measures(ego_id: str) -> bool:
+    """Whether SUMO's SSM device in this process is on ``ego_id``: over TraCI every simulation is a new SUMO, with
+    libsumo only the process's first SSM ego is equipped (see :data:`_ssm_ego`)."""
+    return TRACI or _ssm_ego == ego_id
 
 
 def finish_case() -> None:
