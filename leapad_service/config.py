@@ -8,7 +8,8 @@ Every tunable lives here and can be set by an environment variable with the ``LE
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Literal
+from typing import Any, Literal, cast
+from urllib.parse import urlsplit, urlunsplit
 
 from pydantic import BaseModel, Field, SecretStr, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -343,6 +344,31 @@ class Settings(BaseSettings):
     def decision_steps(self) -> int:
         """Simulation steps between two agent decisions."""
         return round(1.0 / (self.decision_hz * self.step_length))
+
+
+def mask_url(url: str) -> str:
+    """``url`` with the password of its user part replaced by ``***`` (database, Redis and HTTP URLs alike), for
+    what is written to records and logs."""
+    parts = urlsplit(url)
+    if parts.password is None:
+        return url
+    user = parts.username or ""
+    host = parts.netloc.rsplit("@", 1)[1]
+    return urlunsplit(parts._replace(netloc=f"{user}:***@{host}"))
+
+
+def recorded_settings(settings: Settings) -> dict[str, Any]:
+    """The settings as a run's or a checkpoint's record keeps them: secrets masked (SecretStr fields dump as
+    ``**********``) and every URL's password replaced by ``***``."""
+
+    def walk(value: Any) -> Any:
+        if isinstance(value, dict):
+            return {k: walk(v) for k, v in value.items()}
+        if isinstance(value, list):
+            return [walk(v) for v in value]
+        return mask_url(value) if isinstance(value, str) and "://" in value else value
+
+    return cast(dict[str, Any], walk(settings.model_dump(mode="json")))
 
 
 @lru_cache(maxsize=1)

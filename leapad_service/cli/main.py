@@ -15,7 +15,7 @@ from leapad_service.cli.experiments import experiment_app
 from leapad_service.cli.lm import lm_init_cmd, train_encoder_cmd, train_lm_cmd
 from leapad_service.cli.memory import MEMORY_HELP, accumulate_cmd, db_app, memory_app, relabel_cmd
 from leapad_service.cli.scenarios import scenarios_app
-from leapad_service.config import Settings, get_settings, with_overrides
+from leapad_service.config import Settings, get_settings, mask_url, with_overrides
 from leapad_service.evaluation.cases import CaseSelectionError, select_cases
 from leapad_service.evaluation.evaluate import evaluate
 from leapad_service.evaluation.results import ResumeMismatchError, summary_markdown
@@ -181,7 +181,7 @@ def _store_escalations(collector, settings: Settings) -> str:
         added = collector.store(bank)
     finally:
         bank.close()
-    return f"escalations: {added} of {offered} System II answers stored as experience in {settings.memory.url}"
+    return f"escalations: {added} of {offered} System II answers stored as experience in {mask_url(settings.memory.url)}"
 
 
 def ensemble_note(model: Path) -> str | None:

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from leapad_service.config import Settings
+from leapad_service.config import Settings, recorded_settings
 from leapad_service.evaluation.cases import check_unique_ids
 from leapad_service.evaluation.results import ResultsStore, RunHeader
 from leapad_service.evaluation.runner import EpisodeTask, TaskOutput, check_agent, run_tasks
@@ -64,7 +64,7 @@ def evaluate_many(
         # the header records what ran: the worker count given here, not the configured default
         settings = job.settings.model_copy(update={"workers": workers})
         store = ResultsStore(job.out_dir, RunHeader(agent=job.agent, seed=seed,
-                                                    settings=settings.model_dump(mode="json")), resume=job.resume)
+                                                    settings=recorded_settings(settings)), resume=job.resume)
         stores.append(store)
         dump = settings.model_dump()
         if dump["analytic"]["llm"]["cache_dir"] is None:  # the run's workers share one LLM response cache

@@ -21,6 +21,7 @@ import torch
 from pydantic import BaseModel, Field
 from torch import nn
 
+from leapad_service.config import mask_url
 from leapad_service.errors import LeapadError
 from leapad_service.learning.calibration import expected_calibration_error, fit_temperature, softmax
 from leapad_service.learning.features import ACTIONS, Vocabulary
@@ -204,7 +205,7 @@ def save_checkpoint(out: Path, model: HeuristicNet, vocab: Vocabulary, cfg: Trai
     meta = {
         "version": CHECKPOINT_VERSION, "created": datetime.now(UTC).isoformat(), "kind": "leapad-heuristic-net",
         "hidden": model.hidden, "vocabulary": vocab.tokens, "config": cfg.model_dump(), "metrics": metrics,
-        "bank": {"url": bank.cfg.url, "revision": bank.revision(), "encoder": name, "dim": dim},
+        "bank": {"url": mask_url(bank.cfg.url), "revision": bank.revision(), "encoder": name, "dim": dim},
     }
     (out / "checkpoint.json").write_text(json.dumps(meta, indent=2) + "\n")
 

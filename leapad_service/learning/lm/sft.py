@@ -24,6 +24,7 @@ from pydantic import BaseModel, Field
 
 from leapad_service.chat_format.prompt import prompt_id
 from leapad_service.chat_format.shots import COMPACT_SYSTEM_PROMPT, HEURISTIC_SYSTEM_PROMPT, messages
+from leapad_service.config import mask_url
 from leapad_service.learning.hf import load, pick_device
 from leapad_service.learning.lm.prompt import PromptBudgetError, chat_counter, fit_shots, prompt_ids
 from leapad_service.learning.lm.runtime import META_FILE, LMRunner, context_length
@@ -216,7 +217,7 @@ def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig, progre
         "max_new_tokens": max_new_tokens, "context": context, "shots": cfg.shots, "system_prompt": system,
         "prompt_id": prompt_id(system),
         "retrieval_key": resolve_key(cfg.retrieval_key, name), "config": cfg.model_dump(),
-        "bank": {"url": bank.cfg.url, "revision": bank.revision(), "encoder": name, "dim": dim},
+        "bank": {"url": mask_url(bank.cfg.url), "revision": bank.revision(), "encoder": name, "dim": dim},
         "training": {"device": device, "bf16": bf16, "lora": use_lora, "gradient_checkpointing": ckpt,
                      "examples_per_epoch": len(examples), "too_long_for_context": too_long,
                      "val_samples": int(len(val_rows)),
