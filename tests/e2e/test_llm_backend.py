@@ -113,3 +113,29 @@ def test_parser_is_strict(text):
 
 def test_parser_accepts_the_format():
     assert parse_reply("## Reasoning\nclear road\n## Decision\nac.\n") == ("clear road", MetaAction.AC)
+
+
+def test_the_gate_escalates_to_an_llm_system_ii():
+    from leapad_service.learning.gated import GatedAgent
+    from leapad_service.schemas import Decision
+
+    class Reckless:
+        name, native_driver, perceives = "heuristic", False, True
+
+        def decide_scene(self, s):
+            return Decision(action=MetaAction.AC, scene=s, confidence=0.95, backend="heuristic")
+
+        def reset(self, case):
+            pass
+
+        def close(self):
+            pass
+
+    with OpenAIStub([("reply", GOOD)]) as stub:
+        settings = Settings(analytic={"backend": "llm", "llm": {"base_url": stub.base_url, "model": "test-model",
+                                                                 "retries": 1, "backoff_s": 0.01}})
+        gated = GatedAgent(Reckless(), settings)
+        decision = gated.decide_scene(scene())  # a standing car 10 m ahead at 6 m/s: AC breaks the leader check
+        gated.close()
+    assert decision.escalated and decision.proposal is MetaAction.AC and "car c ahead in my path" in decision.escalation
+    assert decision.backend == "llm" and decision.action is MetaAction.STOP and len(stub.requests) == 1
