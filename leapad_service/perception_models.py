@@ -91,6 +91,8 @@ class RouteContext(BaseModel):
     link_state: str = Field("", description="SUMO state of the next link: M major, m minor, = equal, s stop, ...")
     lane_change: int = Field(0, description="lanes to change to stay on the route (+ left, - right)")
     in_junction: bool = False
+    junction_exit: float | None = Field(
+        None, description="inside a junction: from the ego's front to the end of its internal lanes there [m]")
     turn_speed: float | None = Field(
         None, ge=0, description="speed limit through the next junction on the route (its internal lanes) [m/s]")
     future_lanes: list[str] = Field(default_factory=list, description="the ego lane's continuation along the route")

@@ -14,7 +14,7 @@ Format (stable; System I reads it)::
     - <colour> traffic light (<id>), <d> m ahead. <reasoning>
     - stop sign (<id>), <d> m ahead, <not yet stopped|you have stopped here>. <reasoning>
     Ego (<length> x <width> m): speed <v> m/s, target <v> m/s, speed limit <v> m/s[, waiting <t> s].
-    Route: <inside the intersection|next intersection in <d> m>, you go <manoeuvre>[ at most <v> m/s];
+    Route: <inside the intersection[ (its exit <d> m ahead)]|next intersection in <d> m>, you go <manoeuvre>[ at most <v> m/s];
       your link: <meaning> (<state>);
       lanes beside yours: <n> left, <n> right[; the route needs <n> lane(s) to the <left|right>].
     Notices: <sentences>
@@ -129,6 +129,8 @@ def route_line(route: RouteContext) -> str:
     """Where the route goes next and what the ego's link there means."""
     if route.in_junction:
         where = "inside the intersection"
+        if route.junction_exit is not None:
+            where += f" (its exit {route.junction_exit:.1f} m ahead)"
     elif route.junction_distance is None:
         where = "no intersection ahead"
     else:

@@ -117,6 +117,7 @@ class Sensors:
                 links_by_lane[nxt] = self._junction_link[1]
                 line += lanes.length(nxt)
                 nxt = lanes.next_lane(nxt)
+            route.junction_exit = round(line, 2)
             if nxt:
                 offsets[nxt] = line
                 line += lanes.length(nxt)

@@ -322,7 +322,7 @@ class SumoWorld:
         ego_pos, ego_speed = self._state[libsumo.VAR_LANEPOSITION], self._state[libsumo.VAR_SPEED]
         ego_length = v.getLength(self.ego)
         start = 0.0  # where each lane of the chain begins, in the target lane's coordinates
-        for lane_ahead in chain:
+        for lane_ahead in self._with_internal(chain):
             length, _, bidi = self._lane(lane_ahead)
             if start - ego_pos > _ONCOMING_LOOKAHEAD_M:
                 break
@@ -335,3 +335,15 @@ class SumoWorld:
                         return True
             start += length
         return False
+
+    def _with_internal(self, chain: tuple[str, ...]) -> list[str]:
+        """``chain``'s lanes with the internal lanes that join each to the next: a junction's internal lanes can
+        be shared by both directions too, and a vehicle crossing the junction towards the ego is on them."""
+        out: list[str] = []
+        for lane_id, nxt in zip(chain, (*chain[1:], "")):
+            out.append(lane_id)
+            for link in libsumo.lane.getLinks(lane_id) if nxt else ():
+                if link[0] == nxt:
+                    out += self.sensors.lanes.chain(link[4]) if link[4] else ()
+                    break
+        return out

@@ -5,7 +5,8 @@ from scenes import describe, obj
 
 from leapad_service.chat_format.prompt import format_reply, parse_reply
 from leapad_service.config import RulesSettings
-from leapad_service.decision.analytic.rules import Bound, RuleReasoner
+from leapad_service.decision.analytic.bounds import Bound
+from leapad_service.decision.analytic.rules import RuleReasoner
 from leapad_service.schemas import (
     JunctionFoe,
     LaneKind,
@@ -152,16 +153,21 @@ def test_a_car_merging_ahead_becomes_the_leader():
     assert d.action in (MetaAction.STOP, MetaAction.DC) and "gap 5.5 m" in d.reasoning  # 14 - 4 - 4.5
 
 
-def test_a_car_standing_before_a_merge_it_must_give_way_at_is_not_waited_for():
-    """A car held by its red light (or a minor link) next to the merge is not coming: the ego with the green goes.
-    Waiting for it handed it the merge, and SUMO's driver then waited for the ego (a deadlock in a junction)."""
-    for links in (("G", "r"), ("G", "g")):
-        assert decide(conflict_scene(links, foe_distance=4.0, foe_speed=0.0, merge=True)).action is MetaAction.AC
-    # moving, or with the right of way, it still gets the merge first
-    moving = decide(conflict_scene(("G", "r"), foe_distance=4.0, foe_speed=3.0, merge=True))
-    assert moving.action in (MetaAction.STOP, MetaAction.DC)
-    theirs = decide(conflict_scene(("r", "G"), foe_distance=4.0, foe_speed=0.0, merge=True))
-    assert theirs.action in (MetaAction.STOP, MetaAction.DC)
+def test_a_vehicle_that_must_give_way_before_a_merge_is_not_waited_for_unless_it_can_no_longer_stop():
+    """A vehicle on a link that must give way to the ego's (its red light, a green without priority, a minor road)
+    and that has not entered the junction waits for the ego, standing or still rolling up to its line: the ego
+    with the green goes. Waiting for it handed it the merge, and SUMO's driver then waited for the ego (a
+    deadlock in a junction), or a stream of them took the merge one after another while the ego stood."""
+    for links in (("G", "r"), ("G", "g"), ("M", "m")):
+        for speed in (0.0, 3.0):  # 3 m/s stops within 2.6 m at 4 m/s^2 after half a second: it can stop
+            assert decide(conflict_scene(links, foe_distance=4.0, foe_speed=speed, merge=True)).action is MetaAction.AC
+    # one that can no longer stop before the merge gets onto the lane first: it becomes the leader
+    committed = decide(conflict_scene(("G", "g"), foe_distance=4.0, foe_speed=8.0, merge=True))
+    assert committed.action in (MetaAction.STOP, MetaAction.DC) and "car x" in committed.reasoning
+    # with the right of way (its priority link, or already inside the junction) it gets the merge first
+    for links in (("r", "G"), ("g", "G"), ("G", "")):
+        theirs = decide(conflict_scene(links, foe_distance=4.0, foe_speed=3.0, merge=True))
+        assert theirs.action in (MetaAction.STOP, MetaAction.DC)
 
 
 def test_the_ego_slows_before_a_tight_turn_to_its_speed_through_the_junction():
@@ -203,7 +209,7 @@ def test_a_road_user_standing_face_to_face_on_a_two_way_lane_is_passed_by_the_fr
     facing = describe(cyclist(270.0), route=route, speed=0.0, waiting=20.0)
     assert next(o for o in facing.objects if o.id == "bike").path is PathRelation.LEADER
     d = decide(facing)
-    assert d.action is MetaAction.LCR and "facing me" in d.reasoning and "bike" in d.objects
+    assert d.action is MetaAction.LCR and "facing me (deadlock rule)" in d.reasoning and "bike" in d.objects
     # not before the patience is used up; and one heading the ego's way is a queue at the junction: wait
     assert decide(describe(cyclist(270.0), route=route, speed=0.0, waiting=5.0)).action is MetaAction.STOP
     assert decide(describe(cyclist(90.0), route=route, speed=0.0, waiting=20.0)).action is MetaAction.STOP
@@ -222,7 +228,7 @@ def test_reasoning_round_trips_through_the_paper_format():
 @pytest.mark.parametrize("distance", [0.5, 2.0, 10.0, 50.0])
 def test_stop_speed_is_consistent(distance):
     r = reasoner()
-    v = r.stop_speed(distance)
+    v = r.kinematics.stop_speed(distance)
     cfg = r.cfg
     assert v * cfg.reaction_s + v * v / (2 * cfg.comfort_decel) == pytest.approx(distance, rel=1e-6)
 

@@ -76,6 +76,15 @@ def scenes():
                       speed=0.0, waiting=20.0)
     yield parked
     yield describe(ped, route=route, speed=0.0, crossings=[crossing], waiting=12.0)
+    # oncoming in the ego's lane: inside a junction, and before one with a lane beside to leave it for
+    towards = obj("o", 50.0, lane="e_0", angle=270.0, speed=7.7)
+    yield describe(towards, route=RouteContext(in_junction=True, junction_exit=10.0, link_state="m"), speed=8.0)
+    yield describe(towards, route=RouteContext(junction_distance=80.0, lanes_right=1, link_state="M"), speed=8.0)
+    # a car standing alongside before a merge, long waited for
+    beside = foe.model_copy(update={"foe_id": "a", "merge": True, "ego_distance": 14.0, "foe_distance": 11.0,
+                                    "foe_exit": 16.0, "ego_link": "G", "foe_link": ""})
+    yield describe(obj("a", 6.0, lateral=3.2, speed=0.0, lane="n_0"), foes=[beside],
+                   route=RouteContext(junction_distance=1.0, link_state="G"), speed=0.0, waiting=9.0)
 
 
 def reasoner():
@@ -133,7 +142,8 @@ def test_every_field_the_reasoner_reads_is_rendered_in_the_scene_text():
             checked.add((model_name, field))
     # the test must have looked at the decisive fields
     assert {("Conflict", "right_of_way"), ("Conflict", "other_distance"), ("EgoState", "waiting_s"),
-            ("CriticalObject", "gap"), ("RouteContext", "junction_distance")} <= checked
+            ("CriticalObject", "gap"), ("RouteContext", "junction_distance"), ("RouteContext", "junction_exit"),
+            ("RouteContext", "lanes_right")} <= checked
 
 
 def test_the_reasoner_keeps_no_state_between_decisions():
@@ -146,13 +156,21 @@ def test_the_reasoner_keeps_no_state_between_decisions():
     assert vars(r) == before
 
 
+#: the rules reasoner's modules: the reasoner and the rules, kinematics and releases it is made of
+REASONER = ("rules", "bounds", "vehicle_rules", "road_user_rules", "deadlock", "passing")
+
+
 def test_the_reasoner_imports_nothing_that_could_see_the_simulation():
-    tree = ast.parse(Path(rules_module.__file__).read_text())
-    imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
-    imported |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    imported = set()
+    for name in REASONER:
+        tree = ast.parse((Path(rules_module.__file__).parent / f"{name}.py").read_text())
+        imported |= {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+        imported |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    own = {f"leapad_service.decision.analytic.{name}" for name in REASONER}
     allowed = {"__future__", "math", "dataclasses", "leapad_service.config", "leapad_service.schemas",
-               "leapad_service.perception.text", "leapad_service.perception.relations"}
+               "leapad_service.perception.text", "leapad_service.perception.relations"} | own
     assert imported <= allowed, imported - allowed
+    assert own - {"leapad_service.decision.analytic.rules"} <= imported  # the list above names every module
 
 
 @pytest.mark.parametrize("scene", list(scenes()), ids=lambda s: s.caption[:40])
