@@ -33,6 +33,7 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     ├── ResultsFileError (ValueError)             evaluation.results: a results.json not in the schema
     ├── ResumeMismatchError (ValueError)          evaluation.results: --resume into another run's directory
     ├── RunNotFoundError (KeyError)               api.runs: no run with that id
+    ├── RunSetError (ValueError)                  evaluation.run_sets: no results.json, or one that mixes agents
     ├── ServiceReplyError (http.client.HTTPException)
     │                                             services.transport: error status, or a body over the limit
     ├── TrainingDied (RuntimeError)               cli.demo: a training worker process died before it answered
