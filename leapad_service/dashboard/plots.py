@@ -45,6 +45,8 @@ def outcome(r: CaseResult) -> str:
 def ds_per_route_png(run_id: str, records: list[CaseResult]) -> bytes:
     """Horizontal bars of each route's DS (the mean over its seeds), coloured by the outcome of its first seed."""
     plt = _pyplot()
+    from matplotlib.patches import Patch
+
     by_case: dict[str, list[CaseResult]] = defaultdict(list)
     for r in records:
         by_case[r.case_id].append(r)
@@ -58,9 +60,8 @@ def ds_per_route_png(run_id: str, records: list[CaseResult]) -> bytes:
     ax.set_xlim(0, 100)
     ax.set_xlabel("Driving Score [%] (mean over seeds)")
     ax.set_title(f"DS per route: {run_id}", fontsize=10)
-    for name, colour in OUTCOME_COLOURS.items():
-        ax.bar(0, 0, color=colour, label=name)
-    ax.legend(loc="lower right", fontsize=7, framealpha=0.9)
+    ax.legend(handles=[Patch(color=colour, label=name) for name, colour in OUTCOME_COLOURS.items()],
+              loc="lower right", fontsize=7, framealpha=0.9)
     return _png(fig)
 
 
