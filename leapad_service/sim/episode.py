@@ -6,6 +6,7 @@ import logging
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from xml.etree.ElementTree import ParseError
 
 import numpy as np
 
@@ -54,7 +55,11 @@ def surrogate_safety(spec: CaseSpec, settings: Settings, seed: int) -> SSMResult
                     spec.ego_id)
         path.unlink(missing_ok=True)
         return None
-    result = read_ssm(path, spec.ego_id, cfg, relative_to=Path(cfg.dir).parent if cfg.dir else None)
+    try:
+        result = read_ssm(path, spec.ego_id, cfg, relative_to=Path(cfg.dir).parent if cfg.dir else None)
+    except (OSError, ParseError) as exc:  # the drive is scored all the same; only its SSM figures are missing
+        log.warning("no SSM figures: SUMO's SSM output %s cannot be read: %s", path, exc)
+        return None
     if not cfg.dir:
         path.unlink(missing_ok=True)
     return result

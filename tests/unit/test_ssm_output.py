@@ -62,3 +62,28 @@ def test_the_device_is_given_to_the_ego_alone_with_its_thresholds_and_file(tmp_p
     assert pairs["--device.ssm.thresholds"] == "2.5 3 2"
     assert pairs["--device.ssm.file"] == str(path)
     assert Path(ssm_file(SSMSettings(), "a/b", 1)).name == "a_b.seed1.xml"  # no run folder: a temporary one
+
+
+def _spec(tmp_path):
+    from leapad_service.schemas import CaseSpec
+
+    return CaseSpec(path=tmp_path / "c.sumocfg", case_id="c", net_file=tmp_path / "n.net.xml", route_files=[])
+
+
+def test_an_unreadable_output_leaves_the_episode_without_ssm_figures(tmp_path, monkeypatch, caplog):
+    from leapad_service.config import Settings
+    from leapad_service.sim import launch
+    from leapad_service.sim.episode import surrogate_safety
+
+    monkeypatch.setattr(launch, "_ssm_ego", "ego")  # as if this process's simulation had equipped the ego
+    settings = Settings(ssm={"dir": str(tmp_path / "ssm")})
+    path = ssm_file(settings.ssm, "c", 1)
+    path.parent.mkdir()
+    path.write_text(SSM_XML)
+    assert surrogate_safety(_spec(tmp_path), settings, 1).conflicts == 3
+    path.write_text(SSM_XML[:300])  # SUMO killed while writing
+    assert surrogate_safety(_spec(tmp_path), settings, 1) is None and "cannot be read" in caplog.text
+    monkeypatch.setattr(launch, "_ssm_ego", "someone_else")  # the process's device is on another ego id
+    path.write_text(SSM_XML)
+    assert surrogate_safety(_spec(tmp_path), settings, 1) is None and not path.exists()
+    assert surrogate_safety(_spec(tmp_path), Settings(ssm={"enabled": False}), 1) is None
