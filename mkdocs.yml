@@ -51,3 +51,4 @@ nav:
   - Results:
       - results/index.md
       - The main job (leapad demo): results/demo.md
+      - The closed loop on the hazards: results/loop-hazards.md
