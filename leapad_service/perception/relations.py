@@ -60,12 +60,16 @@ def time_at(distance: float, speed: float) -> float | None:
 def junction_right_of_way(foe: JunctionFoe) -> RightOfWay:
     """Who goes first where a vehicle's path meets the ego's at a junction.
 
-    Signals decide where both links are signalised; a vehicle already inside the junction goes first; elsewhere
-    SUMO's junction logic (who must respond to whom) decides.
+    Signals decide where both links are signalised; a vehicle already inside the junction goes first; at a
+    zipper merge the two streams take turns, the one nearer the merge first; elsewhere SUMO's junction logic
+    (who must respond to whom) decides.
     """
     ego, other = foe.ego_link, foe.foe_link
     if not other:
         return RightOfWay.OTHER  # already inside the junction: everyone lets it clear
+    if ego == "Z" or other == "Z":
+        # a zipper merge, whatever the foe flags say: first come, first served
+        return RightOfWay.EQUAL
     if ego in SIGNAL_STATES and other in SIGNAL_STATES:
         if other in _STOPPING and ego not in _STOPPING:
             return RightOfWay.EGO

@@ -79,6 +79,8 @@ def test_junction_foes_become_crossing_or_merging_conflicts_with_both_times():
     ("m", "M", True, False, RightOfWay.OTHER),
     ("w", "w", True, True, RightOfWay.EQUAL),  # all-way stop
     ("M", "", False, True, RightOfWay.OTHER),  # the foe is already inside the junction
+    ("Z", "Z", False, True, RightOfWay.EQUAL),  # zipper merge: they take turns, the one nearer the merge first
+    ("Z", "", False, True, RightOfWay.OTHER),  # one that has entered the zipper junction is let through
 ])
 def test_right_of_way_at_a_junction(ego_link, foe_link, ego_yields, foe_yields, expected):
     f = foe(ego_link=ego_link, foe_link=foe_link, ego_yields=ego_yields, foe_yields=foe_yields)
