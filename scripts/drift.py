@@ -68,8 +68,10 @@ def main(argv: list[str] | None = None) -> int:
                 and _run([str(venv / "bin/pip"), "install", "-q", "--upgrade", "--upgrade-strategy", "eager",
                           "-e", f"{ROOT}[test,lm,scale,docs]"])):
             return 2
-        freeze = subprocess.run([str(venv / "bin/pip"), "freeze"], capture_output=True, text=True).stdout
-        moved = drift(pins((ROOT / "lock/test.txt").read_text()), pins(freeze))
+        # --all: setuptools and wheel are locked too (they build the project); pip itself is not
+        freeze = subprocess.run([str(venv / "bin/pip"), "freeze", "--all"], capture_output=True, text=True).stdout
+        newest = {k: v for k, v in pins(freeze).items() if k != "pip"}
+        moved = drift(pins((ROOT / "lock/test.txt").read_text()), newest)
         print(f"\n{len(moved)} packages differ from lock/test.txt" + (":" if moved else ""))
         for name, old, new in moved:
             print(f"  {name:32} locked {old:16} newest allowed {new}")
