@@ -108,12 +108,13 @@ def test_heuristic_agent_drives_with_grounded_reasoning(small_bank, constructed_
     out = tmp_path / "eval"
     proc = subprocess.run([sys.executable, "-m", "leapad_service.cli", "eval", str(constructed_cases["clean"]),
                            "--agent", "heuristic", "--model", str(root / "drive_model"), "--memory", bank.cfg.url,
-                           "--shots", "2", "--out", str(out)], capture_output=True, text=True, timeout=300)
+                           "--shots", "2", "--out", str(out), "--no-gate"], capture_output=True, text=True,
+                          timeout=300)
     assert proc.returncode == 0, proc.stderr
     case = json.loads((out / "results.json").read_text())["cases"][0]
     assert case["status"] == "scored" and case["decisions"] > 0
     frames = [json.loads(line) for f in (out / "frames").iterdir() for line in f.read_text().splitlines()]
-    assert {f["backend"] for f in frames} == {"heuristic"}
+    assert {f["backend"] for f in frames} == {"heuristic"}  # System I alone decided every frame
     assert all(f["reasoning"].count("Memory #") == 2 for f in frames)
     assert all("Decision " in f["reasoning"] for f in frames)
     # the decision lists the memories it retrieved, the same as its reasoning names, and they are the bank's
