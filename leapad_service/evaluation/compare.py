@@ -118,7 +118,7 @@ def compare(a: RunSet, b: RunSet, expert: RunSet | None = None, *, resamples: in
     )
 
 
-def _names(cases: list[CaseDiff], most: int = 4) -> str:
+def _names(cases: list[CaseDiff], most: int = 3) -> str:
     shown = ", ".join(c.a.case_id + (f"@{c.a.seed}" if len({d.a.seed for d in cases}) > 1 else "")
                       for c in cases[:most])
     return shown + (f" +{len(cases) - most}" if len(cases) > most else "")
@@ -141,8 +141,8 @@ def render_comparison(cmp: Comparison, *, all_cases: bool = False) -> str:
         lines.append(f"{f'{m.label} [{m.unit}]':<{width}}  {r.a.text(m.digits):<22}  "
                      f"{r.b.text(m.digits):<22}  {r.diff.text(m.digits, signed=True)}"
                      f"  ({better} is better, n={r.diff.n})")
-    changes = [f"{c.value} {len(cmp.changed(c))} ({_names(cmp.changed(c))})" for c in Change if cmp.changed(c)]
-    lines += ["", "outcome changes: " + ("; ".join(changes) if changes else "none")]
+    changes = [f"  {c.value} ({len(cmp.changed(c))}): {_names(cmp.changed(c))}" for c in Change if cmp.changed(c)]
+    lines += ["", "outcome changes:" + ("" if changes else " none"), *changes]
     if cmp.only_a or cmp.only_b:
         lines.append(f"unpaired: {len(cmp.only_a)} records only in A, {len(cmp.only_b)} only in B")
     listed = [c for c in cmp.cases if all_cases or c.changes or abs(c.ds_diff) > 0.05]

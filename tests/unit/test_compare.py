@@ -68,7 +68,7 @@ def test_the_screen_shows_intervals_changes_and_only_the_routes_that_moved():
     assert "A: runs/a (analytic)   B: runs/b (heuristic)" in text
     ds_line = next(line for line in text.splitlines() if line.startswith("DS [%]"))
     assert "75.0 [" in ds_line and "-2.5 [" in ds_line and "(higher is better, n=4)" in ds_line
-    assert "new collision 1 (r2)" in text and "fixed 1 (r3)" in text
+    assert "\n  new collision (1): r2\n" in text and "\n  fixed (1): r3\n" in text
     routes = text.split("per route")[1]
     assert "r2" in routes and "r1 " not in routes  # r1 did not change
     assert "1 with the same DS and outcome not listed" in routes
