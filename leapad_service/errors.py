@@ -13,6 +13,7 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     ├── BundleError (ValueError)                  api.cases: an upload that is not an acceptable case bundle
     │   └── BundleExistsError                     api.cases: a bundle of that name was uploaded before
     ├── CaseError (ValueError)                    sim.case_files: a case that cannot be run (says what to fix)
+    │   └── OutsideError                          sim.case_files: a case naming a file outside its confinement
     ├── CaseRefError (ValueError)                 api.cases: a case reference outside the case roots
     ├── CaseSelectionError (ValueError)           evaluation.cases: CASES selects nothing, or two ids collide
     ├── CheckpointError (ValueError)              learning.train: a checkpoint folder that cannot be loaded
@@ -31,7 +32,9 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     ├── ReplayError (ValueError)                  replay: a replay that cannot be made
     ├── ReplyFormatError (ValueError)             chat_format.prompt: a reply off the output format
     ├── ResultsFileError (ValueError)             evaluation.results: a results.json not in the schema
+    │   └── FramesFileError                       evaluation.results: a damaged frame log (truncated, not JSON)
     ├── ResumeMismatchError (ValueError)          evaluation.results: --resume into another run's directory
+    ├── RunFilesError (ValueError)                api.runs: a run's results or frame log is damaged (409)
     ├── RunNotFoundError (KeyError)               api.runs: no run with that id
     ├── RunSetError (ValueError)                  evaluation.run_sets: no results.json, or one that mixes agents
     ├── ServiceReplyError (http.client.HTTPException)
