@@ -76,3 +76,15 @@ def shared_lane_standoff(workdir: Path) -> Path:
               ' <vehicle id="ego" type="ego_type" depart="20" departLane="2" departPos="5" departSpeed="0">'
               f'<route edges="{SHARED_EGO}"/></vehicle>')
     return _case(workdir, routes)
+
+
+def shared_lane_return(workdir: Path) -> Path:
+    """The ego in its own outer lane 40 m into the edge before the junction at 8 m/s, its route's lane beside
+    it the shared inner one; an oncoming car at 8 m/s that turns left at the junction, so in that lane's other
+    direction, about 55 m ahead along the ego's path through the junction (they would meet in under 4 s)."""
+    routes = (f' {EGO_TYPE}\n'
+              ' <vehicle id="ego" type="ego_type" depart="0" departLane="1" departPos="40" departSpeed="8">'
+              f'<route edges="{SHARED_EGO}"/></vehicle>\n'
+              ' <vehicle id="oncoming" depart="0" departLane="2" departPos="55" departSpeed="8">'
+              f'<route edges="{SHARED_ONCOMING} {SHARED_LEFT_TURN}"/></vehicle>')
+    return _case(workdir, routes)

@@ -317,7 +317,7 @@ class SumoWorld:
         chain: tuple[str, ...] = (target,)
         for best in v.getBestLanes(self.ego):
             if best[0] == target:
-                chain += tuple(best[5])
+                chain += tuple(best[5][1:])  # the continuation starts with the lane itself
                 break
         ego_pos, ego_speed = self._state[libsumo.VAR_LANEPOSITION], self._state[libsumo.VAR_SPEED]
         ego_length = v.getLength(self.ego)

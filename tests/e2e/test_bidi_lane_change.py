@@ -5,6 +5,7 @@ that car would meet the ego within the closing horizon."""
 import constructed  # the test helper module next to conftest.py
 import libsumo
 import pytest
+import realworld_cuts  # the test helper module next to conftest.py
 
 from leapad_service.config import Settings
 from leapad_service.sim.case import load_case
@@ -43,3 +44,20 @@ def test_an_oncoming_car_inside_the_closing_horizon_blocks_the_change_sumo_would
 def test_the_change_is_asked_for_when_no_oncoming_car_is_close(tmp_path, pos, speed):
     sumo_allows, asked = _ask_left(tmp_path, pos, speed)
     assert sumo_allows and asked
+
+
+def test_an_oncoming_car_past_the_junction_in_the_shared_lane_blocks_the_change_back_into_it(tmp_path):
+    """On a real street whose directions share the inner lane: the lanes ahead are measured once each (SUMO's
+    lane continuation starts with the lane itself; counted twice, the car seemed a lane's length farther
+    away, and the ego changed back into the shared lane in front of it)."""
+    world = SumoWorld(Settings())
+    world.start(load_case(realworld_cuts.shared_lane_return(tmp_path)), seed=1)
+    try:
+        world.wait_for_ego()
+        world.take_control(native=False)
+        world.step()
+        assert world.ego_present() and "oncoming" in libsumo.vehicle.getIDList()
+        assert libsumo.lane.getBidiLane(libsumo.vehicle.getLaneID("oncoming"))  # it drives in the shared lane
+        assert libsumo.vehicle.couldChangeLane("ego", 1) and not world.change_lane(1)
+    finally:
+        libsumo.close()
