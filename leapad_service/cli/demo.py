@@ -286,7 +286,7 @@ class Demo:
         lifts = []
         if corrected:
             rows.append(seed_row(f"heuristic after reflection (in-sample: the {len(corrected)} routes whose "
-                                 "accidents were corrected)", [_subset(after[s], corrected) for s in seeds],
+                                 "failures were corrected)", [_subset(after[s], corrected) for s in seeds],
                                  f"heuristic-after-seed{tag}/results.md", "after reflection, in-sample"))
             lifts.append(lift("in-sample: the corrected routes", [_subset(before[s], corrected) for s in seeds],
                               [_subset(after[s], corrected) for s in seeds]))
