@@ -133,7 +133,7 @@ class HeuristicAgent:
         rows = [r for r, _ in hits]
         p_model, attention = self.probabilities(scene, hits)
         close = self.closest(scene)
-        mixed = mix(p_model, self.memory.decisions[close[0]], close[1], self.corrected[close[0]], self.mix)
+        mixed = mix(p_model, self.memory.decisions[close[0]], close[1], self._applies(close[0], scene), self.mix)
         probs = mixed.probs
         action, alone = ACTIONS[int(probs.argmax())], ACTIONS[int(p_model.argmax())]
         shares = {int(self.memory.ids[r]): round(float(w), 4) for r, w in zip(close[0], mixed.shares) if w > 0}
@@ -156,14 +156,22 @@ class HeuristicAgent:
         sims = self.units @ query
         top = np.argpartition(-sims, k - 1)[:k] if k < len(sims) else np.arange(len(sims))
         top = top[np.argsort(-sims[top], kind="stable")]
-        if self.corrected.any():
-            # corrections are few among many look-alikes: the closest one always takes part in the vote,
-            # where equally close ordinary memories would otherwise fill the k places
-            fixes = np.flatnonzero(self.corrected)
+        fixes = np.flatnonzero(self._applies(np.flatnonzero(self.corrected), scene)) if self.corrected.any() else []
+        if len(fixes):
+            # corrections are few among many look-alikes: the closest one made for such a scene always takes part
+            # in the vote, where equally close ordinary memories would otherwise fill the k places
+            fixes = np.flatnonzero(self.corrected)[fixes]
             best = int(fixes[np.argmax(sims[fixes])])
             if best not in top:
                 top = np.append(top, best)
         return top, sims[top]
+
+    def _applies(self, rows: np.ndarray, scene: SceneDescription) -> np.ndarray:
+        """Which of ``rows`` are corrections made for a scene like this one: besides the encoding's closeness, the
+        same objects in the same places (the caption), so that a correction cannot spread to every scene an
+        undiscerning encoding puts near it (an empty road is not the scene a rear-end was corrected on)."""
+        return np.array([bool(self.corrected[r]) and self.memory.captions[r] == scene.caption for r in rows],
+                        dtype=bool)
 
     def retrieve(self, scene: SceneDescription) -> list[tuple[int, float]]:
         """The top-k memories for ``scene``: (row in the memory set, similarity)."""

@@ -81,7 +81,7 @@ class LanguageModelHeuristicAgent:
                                 backend=self.name, model=self.runner.name, prompt_id=self.runner.prompt_id)
             probs = answer.generation.action_probs if answer.generation is not None else None
             if probs is not None:
-                self._mix_corrections(decision, probs, hits)
+                self._mix_corrections(decision, probs, hits, scene)
         else:
             decision = self.rules.decide(scene)
             decision.fallback = f"{PARSE_FAILURE}: {answer.error}: {answer.reply[:80]!r}" if answer.generation \
@@ -89,7 +89,8 @@ class LanguageModelHeuristicAgent:
         decision.scene = scene
         return decision
 
-    def _mix_corrections(self, decision: Decision, probs: dict[str, float], hits: list[tuple[int, float]]) -> None:
+    def _mix_corrections(self, decision: Decision, probs: dict[str, float], hits: list[tuple[int, float]],
+                         scene: SceneDescription) -> None:
         """The model's distribution at the decision slot, with the close reflection corrections among its shots
         mixed in (``memory_mix``): a correction the prompt carries but the model's prior outvotes still decides."""
         p_model = np.array([probs.get(a.value, 0.0) for a in ACTIONS])
@@ -98,7 +99,9 @@ class LanguageModelHeuristicAgent:
         samples = [smp for smp, _ in voting]
         mixed = mix(p_model, np.array([ACTION_INDEX[smp.decision] for smp in samples], dtype=np.int64),
                     np.array([sim for _, sim in voting]),
-                    np.array([smp.source is SampleSource.REFLECTION for smp in samples], dtype=bool), self.mix)
+                    # a correction counts for a scene with the same objects in the same places only
+                    np.array([smp.source is SampleSource.REFLECTION and smp.caption == scene.caption
+                              for smp in samples], dtype=bool), self.mix)
         action = ACTIONS[int(mixed.probs.argmax())]
         decision.confidence = round(float(mixed.probs.max()), 4)
         decision.memory_shares = {int(s.id): round(float(w), 4) for s, w in zip(samples, mixed.shares) if w > 0}

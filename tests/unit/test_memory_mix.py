@@ -84,3 +84,19 @@ def test_a_reflection_correction_changes_the_decision_without_retraining(trained
     assert after.memory_shares.get(new_id, 0) >= 0.75
     assert f"#{new_id} (share" in after.reasoning
     assert _agent(root, shots=0).decide_scene(scene).action is MetaAction.AC  # 0 shots: no memories at all
+
+
+def test_a_correction_does_not_spread_to_a_scene_with_other_objects(trained):
+    from leapad_service.memory.bank import MemoryBank
+    from leapad_service.schemas import EgoState, SceneDescription
+
+    root, _ = trained
+    bank = MemoryBank(MemorySettings(url=f"sqlite:///{root / 'bank.db'}"))
+    bank.add([sample(98, 1, 9.0, 1.0).model_copy(update={
+        "decision": MetaAction.STOP, "source": SampleSource.REFLECTION, "dedup_key": "correction-98"})])
+    bank.flush()
+    ids = [s.id for s in bank.iter_samples() if s.source is SampleSource.REFLECTION]
+    bank.close()
+    empty = SceneDescription(ego=EgoState(speed=1.0, target_speed=1.0, speed_limit=13.9), text="No objects.")
+    decision = _agent(root).decide_scene(empty)
+    assert ids and not set(decision.memory_shares) & set(ids)  # the correction was made on a car ahead
