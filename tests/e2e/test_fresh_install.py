@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 from pathlib import Path
 
@@ -46,8 +47,12 @@ def test_readme_command_1_installs_from_the_lock_and_the_demo_steps_run(tmp_path
     _run(first.removesuffix(DEMO), cwd=src)  # the install, verbatim
     venv = src / ".venv/bin"
     _run([str(venv / "pip"), "check"], cwd=src)
-    installed = {d.split("==")[0].lower() for d in _run([str(venv / "pip"), "freeze"], cwd=src).split() if "==" in d}
-    locked = {line.split("==")[0].lower() for line in (src / "lock/run.txt").read_text().splitlines()
+    def canonical(name: str) -> str:  # as pip compares names (PEP 503): freeze writes typing_extensions
+        return re.sub(r"[-_.]+", "-", name).lower()
+
+    installed = {canonical(d.split("==")[0]) for d in _run([str(venv / "pip"), "freeze"], cwd=src).split()
+                 if "==" in d}
+    locked = {canonical(line.split("==")[0]) for line in (src / "lock/run.txt").read_text().splitlines()
               if "==" in line and not line.startswith((" ", "#"))}
     assert locked <= installed | {"pip", "setuptools", "wheel"}
     assert not installed & {"pytest", "transformers", "playwright"}, "test extras leaked into command 1"
