@@ -40,5 +40,9 @@ if __name__ == "__main__":
     case, shot = sys.argv[1], sys.argv[2]
     settings = Settings(gui=True, gui_delay_ms=0)
     out = run_episode(load_case(case), Screenshot(make_agent("analytic", settings), shot), settings, seed=1)
-    libsumo.close()
+    try:
+        libsumo.close()
+    except Exception as exc:  # an episode with SUMO's SSM device closes the simulation itself (to write its file)
+        if "Not connected" not in str(exc):
+            raise
     print(out.result.model_dump_json())
