@@ -52,3 +52,4 @@ nav:
       - results/index.md
       - The main job (leapad demo): results/demo.md
       - The closed loop on the hazards: results/loop-hazards.md
+      - The closed loop on the real networks: results/loop-realworld.md
