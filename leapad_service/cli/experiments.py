@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated
 
@@ -324,6 +325,33 @@ def _base_memory(memory: str | None) -> str:
     return memory or get_settings().memory.url
 
 
+def _given_cases(cases: list[str]):
+    """The cases a command was given, or a usage error saying why they select nothing."""
+    from leapad_service.evaluation.cases import CaseSelectionError, select_cases
+
+    try:
+        return select_cases(cases)
+    except CaseSelectionError as exc:
+        raise typer.BadParameter(str(exc)) from exc
+
+
+@contextmanager
+def _one_line_errors():
+    """A project error (an agent that cannot be built, a damaged bank) as one line and exit code 2."""
+    from leapad_service.errors import LeapadError
+
+    try:
+        yield
+    except LeapadError as exc:
+        typer.echo(f"error: {exc}", err=True)
+        raise typer.Exit(code=2) from exc
+
+
+def _show_table(out: Path) -> None:
+    typer.echo((out / "table.md").read_text())
+    typer.echo(f"table {out / 'table.md'}, data {out / 'summary.json'}")
+
+
 @experiment_app.command("loop")
 def loop_cmd(
     cases: Annotated[list[str], typer.Argument(help="case files, globs or directories")],
@@ -334,19 +362,15 @@ def loop_cmd(
     """The loop closed: System I alone, again after reflecting on every failure (memory only, no retraining),
     then with the gate to System II; on a copy of the bank, per round DS/RC/IS over the SUMO seeds, infractions,
     blocked endings, escalation rate and the failed routes each round fixed."""
-    from leapad_service.evaluation.cases import CaseSelectionError, select_cases
     from leapad_service.pipelines.loop import LoopInputs, closed_loop
 
-    try:
-        selected = select_cases(cases)
-    except CaseSelectionError as exc:
-        raise typer.BadParameter(str(exc)) from exc
+    selected = _given_cases(cases)
     out = out or Path("runs/experiments/loop")
     inputs = LoopInputs(cases=selected.cases, agent=_system_one(agent), settings=_base(model, memory), out=out,
                         seeds=list(range(1, seeds + 1)), workers=workers, roots=selected.roots)
-    closed_loop(inputs, progress=lambda line: typer.echo(line, err=True))
-    typer.echo((out / "table.md").read_text())
-    typer.echo(f"table {out / 'table.md'}, data {out / 'summary.json'}")
+    with _one_line_errors():
+        closed_loop(inputs, progress=lambda line: typer.echo(line, err=True))
+    _show_table(out)
 
 
 @experiment_app.command("gate")
@@ -359,7 +383,6 @@ def gate_cmd(
 ) -> None:
     """DS against escalation rate: System I alone, and gated at each confidence threshold (0: the hard
     constraints only)."""
-    from leapad_service.evaluation.cases import CaseSelectionError, select_cases
     from leapad_service.evaluation.gate_sweep import sweep
 
     try:
@@ -368,12 +391,9 @@ def gate_cmd(
         raise typer.BadParameter(f"--thresholds takes numbers between 0 and 1: {exc}") from exc
     if not values or any(not 0 <= t <= 1 for t in values):
         raise typer.BadParameter("--thresholds takes numbers between 0 and 1, e.g. 0,0.5,0.6")
-    try:
-        selected = select_cases(cases)
-    except CaseSelectionError as exc:
-        raise typer.BadParameter(str(exc)) from exc
+    selected = _given_cases(cases)
     out = out or Path("runs/experiments/gate")
-    sweep(selected.cases, _system_one(agent), _base(model, memory), out, values, list(range(1, seeds + 1)),
-          workers, selected.roots)
-    typer.echo((out / "table.md").read_text())
-    typer.echo(f"table {out / 'table.md'}, data {out / 'summary.json'}")
+    with _one_line_errors():
+        sweep(selected.cases, _system_one(agent), _base(model, memory), out, values, list(range(1, seeds + 1)),
+              workers, selected.roots)
+    _show_table(out)
