@@ -28,6 +28,11 @@ Cases = Annotated[list[str] | None, typer.Option("--cases", help="cases (default
 Agent = Annotated[str, typer.Option(help="System I: heuristic (attention model) or heuristic-lm (language model)")]
 
 
+GivenCases = Annotated[list[str], typer.Argument(help="case files, globs or directories")]
+SystemOneModel = Annotated[str, typer.Option(
+    help="System I's checkpoint (heuristic) or model folder (heuristic-lm)")]
+
+
 def _system_one(agent: str) -> str:
     if agent not in ("heuristic", "heuristic-lm"):
         raise typer.BadParameter("--agent is heuristic or heuristic-lm")
@@ -354,8 +359,7 @@ def _show_table(out: Path) -> None:
 
 @experiment_app.command("loop")
 def loop_cmd(
-    cases: Annotated[list[str], typer.Argument(help="case files, globs or directories")],
-    model: Annotated[str, typer.Option(help="System I's checkpoint (heuristic) or model folder (heuristic-lm)")],
+    cases: GivenCases, model: SystemOneModel,
     memory: Memory = None, out: Out = None, agent: Agent = "heuristic", workers: Workers = 2,
     seeds: Annotated[int, typer.Option(min=1, help="SUMO seeds 1..N per round")] = 3,
 ) -> None:
@@ -375,8 +379,7 @@ def loop_cmd(
 
 @experiment_app.command("gate")
 def gate_cmd(
-    cases: Annotated[list[str], typer.Argument(help="case files, globs or directories")],
-    model: Annotated[str, typer.Option(help="System I's checkpoint (heuristic) or model folder (heuristic-lm)")],
+    cases: GivenCases, model: SystemOneModel,
     memory: Memory = None, out: Out = None, agent: Agent = "heuristic", workers: Workers = 2,
     seeds: Annotated[int, typer.Option(min=1, help="SUMO seeds 1..N per threshold")] = 3,
     thresholds: Annotated[str, typer.Option(help="confidence thresholds, comma-separated")] = "0,0.4,0.5,0.6,0.7,0.8",
