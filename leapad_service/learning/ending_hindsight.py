@@ -63,7 +63,8 @@ def ending_hindsight(event: ReflectionEvent, cfg: RulesSettings,
                      v_max: float) -> list[tuple[HistoryFrame, MetaAction, str, bool]]:
     """(frame, correct decision, reasoning, key frame?) for the waiting frames the future shows were deadlocks;
     empty when it shows none."""
-    what = "blocked" if event.ending is not None and event.ending.value == "agent_blocked" else "timed out"
+    what = {"agent_blocked": "blocked", "ego_removed": "with SUMO teleporting the standing ego"}.get(
+        event.ending.value if event.ending is not None else "", "timed out")
     out: list[tuple[HistoryFrame, MetaAction, str, bool]] = []
     for frame in event.history:
         evidence = waiting_was_needless(frame, event.future.get(frame.time, []), cfg, v_max)

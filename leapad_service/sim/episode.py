@@ -139,6 +139,10 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
                 lane_change = 0
             world.command_speed(executor.next_speed(world.speed))
         world.step()
+        if world.ego_teleported():
+            log.warning("SUMO teleported the ego at t=%.1f s: the episode ends where it stood", world.time())
+            scorer.lost()
+            break
         if not world.ego_present():
             if world.ego_arrived():
                 scorer.arrived()
@@ -160,7 +164,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
     sim_time = world.time() - setup.time
     motion.reached(world.time(), scorer.rc)  # an arrival completes the route after the last recorded step
     ssm = surrogate_safety(spec, settings, seed)
-    if scorer.end_reason in (EndReason.BLOCKED, EndReason.TIMEOUT) and not scorer.infractions:
+    if scorer.end_reason in (EndReason.BLOCKED, EndReason.TIMEOUT, EndReason.EGO_LOST) and not scorer.infractions:
         # a failure without an infraction teaches too: the wait and what the others did meanwhile (after an
         # infraction, standing is its consequence, and the infraction's own event is what to learn from)
         ending = ending_event(frames, scorer.end_reason, case=str(spec.path), case_id=spec.case_id,

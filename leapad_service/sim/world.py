@@ -166,6 +166,11 @@ class SumoWorld:
         self._state = state
         return True
 
+    def ego_teleported(self) -> bool:
+        """Whether SUMO took the ego off the road in the last step to teleport it (it stood past
+        ``--time-to-teleport``, or could not make a lane change): where it reappears is not a place it drove to."""
+        return self.ego in libsumo.simulation.getStartingTeleportIDList()
+
     def ego_arrived(self) -> bool:
         """Whether the ego left the simulation by arriving at its destination in the last step."""
         return self.ego in libsumo.simulation.getArrivedIDList()

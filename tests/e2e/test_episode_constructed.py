@@ -50,6 +50,15 @@ def test_blocked_agent_ends_with_frozen_route_completion(constructed_cases):
     assert 19.9 <= r.sim_time_s <= 21.0
 
 
+def test_a_teleported_ego_ends_where_it_stood(constructed_cases):
+    """Past SUMO's --time-to-teleport the standing ego is jumped ahead along its route: counted as driven, an
+    ego idling at its start (or at a red light) would complete the route, or run the light, without moving."""
+    r = drive(constructed_cases["clean"], "idle", scoring={"blocked_time_s": 100000.0}, time_to_teleport_s=30.0)
+    assert r.end_reason is EndReason.EGO_LOST
+    assert r.infractions == [] and r.rc < 5.0
+    assert 29.0 <= r.sim_time_s <= 32.0
+
+
 def test_expert_behind_a_standing_car_is_blocked_not_crashed(constructed_cases):
     r = drive(constructed_cases["rear_end"], "sumo", scoring={"blocked_time_s": 30.0})
     assert r.end_reason is EndReason.BLOCKED and r.infractions == []

@@ -1,6 +1,7 @@
 """Processes (issue 12): pool workers die with their parent, and stopping an API run ends its whole group."""
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -60,33 +61,44 @@ def wait_until(check, timeout=60.0):
 
 
 @pytest.fixture
-def long_episodes(monkeypatch):
-    """An idle ego stands until the blocked limit: 180 s of simulation, about a second of wall time on an idle
-    machine, too short to see the pool. These limits keep its episodes running until the test ends them."""
+def long_episodes(constructed_cases, tmp_path, monkeypatch) -> list[str]:
+    """Two cases whose episodes run until the test ends them: the rules stop at a light that stays red, with no
+    blocked limit, no route timeout and no SUMO teleport to end the wait. (An idle ego completes its route in
+    about a second of wall time on an idle machine, often before the pool can be seen.)"""
     monkeypatch.setenv("LEAPAD_SCORING__BLOCKED_TIME_S", "100000")
     monkeypatch.setenv("LEAPAD_SCORING__TIMEOUT_BASE_S", "100000")
+    monkeypatch.setenv("LEAPAD_TIME_TO_TELEPORT_S", "-1")
+    cases = []
+    for name in ("a", "b"):
+        shutil.copytree(constructed_cases["red_light"].parent, tmp_path / "cases" / name)
+        cases.append(str(tmp_path / "cases" / name / "case.sumocfg"))
+    return cases
 
 
-def test_killing_eval_with_sigkill_leaves_no_worker(constructed_cases, tmp_path, long_episodes):
-    cases = [str(constructed_cases["signalized"]), str(constructed_cases["clean"])]
-    proc = subprocess.Popen([sys.executable, "-m", "leapad_service.cli", "eval", *cases, "--agent", "idle",
-                             "--workers", "2", "--out", str(tmp_path / "out")],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+def test_killing_eval_with_sigkill_leaves_no_worker(tmp_path, long_episodes):
+    cases = long_episodes
+    log = tmp_path / "eval.log"
+    with log.open("wb") as sink:
+        proc = subprocess.Popen([sys.executable, "-m", "leapad_service.cli", "eval", *cases, "--agent", "analytic",
+                                 "--workers", "2", "--out", str(tmp_path / "out")],
+                                stdout=sink, stderr=subprocess.STDOUT)
     # the resource tracker, the fork server and its 2 workers
-    assert wait_until(lambda: len(descendants_of(proc.pid)) >= 4), "the pool never started"
+    started = wait_until(lambda: len(descendants_of(proc.pid)) >= 4 or proc.poll() is not None, timeout=120)
+    assert started and proc.poll() is None, (
+        f"the pool never started (exit code {proc.poll()}, processes below it {descendants_of(proc.pid)}):\n"
+        + log.read_text(errors="replace")[-3000:])
     kids = descendants_of(proc.pid)
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
     assert wait_until(lambda: not alive(kids), timeout=20), f"left behind: {alive(kids)}"
 
 
-def test_stopping_an_api_run_ends_every_process_even_after_a_restart(constructed_cases, tmp_path, long_episodes):
-    api = make_api(tmp_path, roots=[constructed_cases["signalized"].parent.parent])
-    run = api.post("/v1/runs", json={"cases": [str(constructed_cases["signalized"]), str(constructed_cases["clean"])],
-                                     "agent": "idle", "workers": 2}, headers=KEY).json()
+def test_stopping_an_api_run_ends_every_process_even_after_a_restart(tmp_path, long_episodes):
+    api = make_api(tmp_path, roots=[tmp_path / "cases"])
+    run = api.post("/v1/runs", json={"cases": long_episodes, "agent": "analytic", "workers": 2}, headers=KEY).json()
     pid = api.app.state.leapad.runs._row(run["id"]).pid
     assert wait_until(lambda: len(children_of(pid)) >= 2), "the run's pool never started"
-    restarted = make_api(tmp_path, roots=[constructed_cases["signalized"].parent.parent])
+    restarted = make_api(tmp_path, roots=[tmp_path / "cases"])
     assert restarted.get(f"/v1/runs/{run['id']}").json()["status"] == "running"
     stopped = restarted.post(f"/v1/runs/{run['id']}/stop", headers=KEY).json()
     assert stopped["status"] == "stopped"
