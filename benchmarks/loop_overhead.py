@@ -31,8 +31,8 @@ from pathlib import Path
 
 import libsumo
 
+from leapad_service.agents.registry import make_agent
 from leapad_service.config import Settings
-from leapad_service.services.registry import make_agent
 from leapad_service.sim import sumo_api
 from leapad_service.sim.case import load_case
 from leapad_service.sim.episode import run_episode

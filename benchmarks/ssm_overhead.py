@@ -22,8 +22,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from leapad_service.agents.registry import make_agent
 from leapad_service.config import Settings
-from leapad_service.services.registry import make_agent
 from leapad_service.sim.case import load_case
 from leapad_service.sim.episode import run_episode
 

@@ -9,6 +9,7 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
 
     LeapadError (Exception)
     ├── AgentBuildError (RuntimeError)            evaluation.runner: the agent cannot be built, so no case can run
+    ├── AgentPluginError (RuntimeError)           agents.registry: a plugin agent that cannot be loaded or built
     ├── BankFileError (RuntimeError)              memory.db: the bank file is empty, not SQLite, or damaged
     ├── BundleError (ValueError)                  api.cases: an upload that is not an acceptable case bundle
     │   └── BundleExistsError                     api.cases: a bundle of that name was uploaded before
@@ -40,7 +41,7 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     ├── ServiceReplyError (http.client.HTTPException)
     │                                             services.transport: error status, or a body over the limit
     ├── TrainingDied (RuntimeError)               cli.demo: a training worker process died before it answered
-    ├── UnknownAgentError (ValueError)            services.registry: the agent name is not registered
+    ├── UnknownAgentError (ValueError)            agents.registry: the agent name is not registered
     └── WorkerError (RuntimeError)                evaluation.worker_pool: the work raised in a worker process
 
 ``tests/unit/test_errors.py`` checks that this list and the classes in the package agree.

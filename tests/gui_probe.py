@@ -9,8 +9,8 @@ import sys
 
 os.environ["LEAPAD_GUI"] = "true"
 
+from leapad_service.agents.registry import make_agent  # noqa: E402
 from leapad_service.config import Settings  # noqa: E402
-from leapad_service.services.registry import make_agent  # noqa: E402
 from leapad_service.sim.case import load_case  # noqa: E402
 from leapad_service.sim.episode import run_episode  # noqa: E402
 from leapad_service.sim.sumo_api import libsumo  # noqa: E402

@@ -10,19 +10,20 @@ from typing import Annotated
 import typer
 
 from leapad_service.cli.adapt import adapt_cmd, inputs_cmd, table5_cmd
+from leapad_service.cli.agents import agents_cmd, known_agent
 from leapad_service.cli.compare import compare_cmd, eval_seeds, export_carla_cmd
+from leapad_service.cli.escalations import escalation_collector, store_escalations
 from leapad_service.cli.experiments import experiment_app
 from leapad_service.cli.lm import lm_init_cmd, train_encoder_cmd, train_lm_cmd
 from leapad_service.cli.memory import MEMORY_HELP, accumulate_cmd, db_app, memory_app, relabel_cmd
 from leapad_service.cli.scenarios import scenarios_app
-from leapad_service.config import Settings, get_settings, mask_url, with_overrides
+from leapad_service.config import Settings, get_settings, with_overrides
 from leapad_service.evaluation.cases import CaseSelectionError, select_cases
 from leapad_service.evaluation.evaluate import evaluate
 from leapad_service.evaluation.results import ResumeMismatchError, summary_markdown
 from leapad_service.evaluation.runner import AgentBuildError
 from leapad_service.evaluation.summary import fallback_warning
 from leapad_service.logs import setup_logging
-from leapad_service.services.registry import GATED_AGENTS, agent_names
 from leapad_service.sim.display import NO_DISPLAY_HINT, display_problem
 
 
@@ -68,16 +69,10 @@ def main(
     setup_logging(settings.log_level, settings.log_format, settings.access_log)
 
 
-def _check_agent(name: str) -> str:
-    if name not in agent_names():
-        raise typer.BadParameter(f"unknown agent '{name}'; choose one of: {', '.join(agent_names())}")
-    return name
-
-
 @app.command("eval")
 def eval_cmd(
     cases: Annotated[list[str], typer.Argument(help="case files (.sumocfg, or .rou.xml with --net), globs or directories")],
-    agent: Annotated[str, typer.Option(help="agent name (see `leapad agents`)", callback=_check_agent)] = "sumo",
+    agent: Annotated[str, typer.Option(help="agent name (see `leapad agents`)", callback=known_agent)] = "sumo",
     out: Annotated[Path, typer.Option(help="results directory")] = Path("runs/eval"),
     workers: Annotated[int | None, typer.Option(min=1, help="parallel SUMO worker processes (default: settings)")] = None,
     seed: Annotated[int | None, typer.Option(help="SUMO seed (default: settings)")] = None,
@@ -138,7 +133,7 @@ def eval_cmd(
                             resume=resume, net=net, executor=Executor(executor).value, address=address,
                             on_output=collector)
         if collector is not None:
-            typer.echo(_store_escalations(collector, settings))
+            typer.echo(store_escalations(collector, settings))
         raise typer.Exit(code=1 if failed else 0)
     try:
         selected = select_cases(cases)
@@ -152,7 +147,7 @@ def eval_cmd(
         _fail(exc)
     typer.echo(summary_markdown(summary))
     if collector is not None:
-        typer.echo(_store_escalations(collector, settings))
+        typer.echo(store_escalations(collector, settings))
     if summary.failed:  # each failure was logged once as it happened
         typer.echo(f"{summary.failed} of {summary.cases} cases failed (errors in {out / 'results.json'})", err=True)
     if warning := fallback_warning(summary):
@@ -160,28 +155,6 @@ def eval_cmd(
     typer.echo(f"results: {out / 'results.json'}  table: {out / 'results.md'}")
     if summary.failed:
         raise typer.Exit(code=1)
-
-
-def escalation_collector(agent: str, settings: Settings, out: Path):
-    """The hook that keeps a gated System I run's escalations as experience, or None where there are none to
-    keep (another agent, --no-gate, --no-learn)."""
-    if agent not in GATED_AGENTS or not (settings.gate.enabled and settings.gate.learn):
-        return None
-    from leapad_service.evaluation.escalations import EscalationCollector
-
-    return EscalationCollector(run_id=f"gate:{out.name}")
-
-
-def _store_escalations(collector, settings: Settings) -> str:
-    from leapad_service.memory.bank import MemoryBank
-
-    offered = len(collector.samples)
-    bank = MemoryBank(settings.memory)
-    try:
-        added = collector.store(bank)
-    finally:
-        bank.close()
-    return f"escalations: {added} of {offered} System II answers stored as experience in {mask_url(settings.memory.url)}"
 
 
 def ensemble_note(model: Path) -> str | None:
@@ -329,13 +302,6 @@ def replay_cmd(
     typer.echo(f"{info.path}: {info.frames} frames, {info.seconds:g} s of simulated time")
 
 
-@app.command("agents")
-def agents_cmd() -> None:
-    """List the agents `leapad eval --agent` accepts."""
-    for name in agent_names():
-        typer.echo(name)
-
-
 @app.command("demo")
 def demo_cmd(
     out: Annotated[Path, typer.Option(help="where everything is written")] = Path("runs/demo"),
@@ -406,6 +372,7 @@ app.add_typer(memory_app, name="memory")
 app.add_typer(experiment_app, name="experiment")
 app.add_typer(db_app, name="db")
 app.add_typer(scenarios_app, name="scenarios")
+app.command("agents")(agents_cmd)
 app.command("accumulate")(accumulate_cmd)
 app.command("compare")(compare_cmd)
 app.command("export-carla")(export_carla_cmd)

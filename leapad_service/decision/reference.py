@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import ClassVar
 
+from leapad_service.config import Settings
 from leapad_service.schemas import CaseSpec, Decision, MetaAction, Observation
 
 
@@ -15,6 +16,9 @@ class _ConstantAgent:
     perceives: ClassVar[bool] = False
     action: ClassVar[MetaAction]
     reasoning: ClassVar[str]
+
+    def __init__(self, settings: Settings | None = None) -> None:
+        """Take the settings like every agent's factory (the registry passes them); the answer needs none."""
 
     def reset(self, case: CaseSpec) -> None:
         """Nothing to prepare: the answer never changes."""

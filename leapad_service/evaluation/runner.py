@@ -15,12 +15,12 @@ from collections.abc import Callable, Iterable
 
 from pydantic import BaseModel, Field
 
+from leapad_service.agents.registry import make_agent
 from leapad_service.config import Settings
 from leapad_service.errors import LeapadError
 from leapad_service.evaluation.worker_pool import run_supervised
 from leapad_service.logs import log_context, setup_logging
 from leapad_service.schemas import CaseResult, CaseStatus, EndReason, FailureKind, Frame
-from leapad_service.services.registry import make_agent
 from leapad_service.sim.agent import Agent
 from leapad_service.sim.case import CaseError, load_case_for
 from leapad_service.sim.case_identity import case_id_for

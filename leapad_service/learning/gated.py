@@ -4,6 +4,8 @@ records that it was escalated and why."""
 
 from __future__ import annotations
 
+from typing import cast
+
 from leapad_service.config import Settings
 from leapad_service.decision.analytic.agent import AnalyticAgent
 from leapad_service.decision.gate import check
@@ -57,3 +59,31 @@ class GatedAgent:
                               f"\n{decision.reasoning}")
         return decision.model_copy(update={"escalated": True, "escalation": reasons, "proposal": proposal.action,
                                            "confidence": proposal.confidence, "memories": proposal.memories})
+
+
+def behind_gate(system1: Agent, settings: Settings) -> Agent:
+    """System I behind the gate to System II, unless the settings switch it off (``--no-gate``)."""
+    if not settings.gate.enabled:
+        return system1
+    return cast(Agent, GatedAgent(system1, settings))
+
+
+# The two factories are the built-in agents `heuristic` and `heuristic-lm` (pyproject.toml's leapad.agents entry
+# points). Their agents are imported on demand: torch takes seconds to load, and `leapad agents` reads these
+# docstrings without building anything.
+
+
+def gated_heuristic(settings: Settings) -> Agent:
+    """The Heuristic Process (System I): k retrieved memories plus the distilled model (--model, --memory,
+    --shots), behind the gate to System II unless --no-gate."""
+    from leapad_service.learning.heuristic import HeuristicAgent
+
+    return behind_gate(HeuristicAgent(settings), settings)
+
+
+def gated_heuristic_lm(settings: Settings) -> Agent:
+    """The Heuristic Process on a fine-tuned causal LM with the few-shot chat prompt (--model FOLDER), behind the
+    gate to System II unless --no-gate."""
+    from leapad_service.learning.heuristic_llm import LanguageModelHeuristicAgent
+
+    return behind_gate(LanguageModelHeuristicAgent(settings), settings)

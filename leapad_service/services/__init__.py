@@ -1,2 +1,2 @@
-"""HTTP microservices (FastAPI): scene understanding and the two decision processes, the loop's client, and
-the registry that builds every agent by name."""
+"""HTTP microservices (FastAPI): scene understanding and the two decision processes, and the loop's client
+(the ``service`` agent)."""

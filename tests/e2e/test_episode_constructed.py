@@ -2,9 +2,9 @@
 
 import pytest
 
+from leapad_service.agents.registry import make_agent
 from leapad_service.config import Settings
 from leapad_service.schemas import EndReason
-from leapad_service.services.registry import make_agent
 from leapad_service.sim.case import load_case
 from leapad_service.sim.episode import run_episode
 

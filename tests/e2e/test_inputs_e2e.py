@@ -13,10 +13,10 @@ import constructed
 import pytest
 from repo_paths import ROOT
 
+from leapad_service.agents.registry import make_agent
 from leapad_service.config import Settings
 from leapad_service.evaluation.runner import EpisodeTask, run_task
 from leapad_service.schemas import CaseStatus, EndReason, FailureKind
-from leapad_service.services.registry import make_agent
 from leapad_service.sim.case import load_case_for
 from leapad_service.sim.episode import run_episode
 from leapad_service.sim.launch import sumo_binary

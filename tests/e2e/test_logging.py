@@ -10,9 +10,9 @@ import sys
 
 import pytest
 
+from leapad_service.agents.registry import make_agent
 from leapad_service.config import Settings
 from leapad_service.logs import JsonFormatter, log_context, setup_logging
-from leapad_service.services.registry import make_agent
 from leapad_service.sim.case import load_case
 from leapad_service.sim.case_identity import case_id_for
 from leapad_service.sim.episode import run_episode

@@ -8,7 +8,7 @@ import sys
 import pytest
 from repo_paths import ROOT
 
-from leapad_service.services.registry import agent_names
+from leapad_service.agents.registry import agent_names
 
 
 def leapad(*args, cwd):

@@ -3,11 +3,11 @@
 import pytest
 from events import event, hist
 
+from leapad_service.agents.registry import make_agent
 from leapad_service.config import MemorySettings, RulesSettings, Settings
 from leapad_service.learning.reflection import correction_samples, hindsight
 from leapad_service.memory.bank import MemoryBank, SampleFilter
 from leapad_service.schemas import Frame, InfractionType, MetaAction, SampleSource
-from leapad_service.services.registry import make_agent
 from leapad_service.sim.case import load_case
 from leapad_service.sim.episode import run_episode
 from leapad_service.sim.history import HistoryQueue

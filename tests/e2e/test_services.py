@@ -10,10 +10,10 @@ import uvicorn
 from fastapi import FastAPI
 from fastapi.responses import PlainTextResponse
 
+from leapad_service.agents.registry import make_agent
 from leapad_service.config import Settings
 from leapad_service.perception.scene import SceneBuilder
 from leapad_service.services.apps import analytic_app, scene_app
-from leapad_service.services.registry import make_agent
 from leapad_service.sim.case import load_case
 from leapad_service.sim.episode import run_episode
 

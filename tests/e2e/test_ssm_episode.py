@@ -11,9 +11,9 @@ import xml.etree.ElementTree as ET
 import constructed  # the test helper module next to conftest.py
 import pytest
 
+from leapad_service.agents.registry import make_agent
 from leapad_service.config import Settings
 from leapad_service.evaluation.evaluate import evaluate
-from leapad_service.services.registry import make_agent
 from leapad_service.sim.case import load_case, load_case_for
 from leapad_service.sim.episode import run_episode
 from leapad_service.sim.launch import ssm_measures

@@ -18,12 +18,12 @@ def test_ruff_finds_nothing():
     assert out.returncode == 0, out.stdout + out.stderr
 
 
-#: the modules held to ``mypy --strict`` (issue 13). sim/ and memory/ import only from the layers below them
+#: the modules held to ``mypy --strict`` (issue 13). sim/, memory/ and agents/ import only from the layers below them
 #: (import-linter's contracts); mypy follows those imports and reports their errors under --strict too (so
 #: perception_models and resources are held as well), with no per-module setting to silence another package.
 #: The untyped libraries (SUMO's, wordllama) are Any to it: see [tool.mypy] in pyproject.toml.
 STRICT = ["leapad_service/schemas.py", "leapad_service/config.py", "leapad_service/errors.py",
-          "leapad_service/sim", "leapad_service/memory"]
+          "leapad_service/sim", "leapad_service/memory", "leapad_service/agents"]
 
 
 def test_mypy_strict_passes_on_the_lower_layers(tmp_path):

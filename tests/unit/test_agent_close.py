@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import pytest
 
+from leapad_service.agents.registry import agent_names, make_agent
 from leapad_service.config import Settings
+from leapad_service.decision.analytic.agent import AnalyticAgent
 from leapad_service.evaluation import runner
-from leapad_service.services import registry
-from leapad_service.services.registry import agent_names, make_agent
 
 
 def _llm_settings(i: int) -> Settings:
@@ -51,5 +51,5 @@ def test_every_registered_agent_class_has_close():
     from leapad_service.learning.heuristic_llm import LanguageModelHeuristicAgent
     from leapad_service.services.client import ServiceAgent
 
-    for cls in (HeuristicAgent, LanguageModelHeuristicAgent, ServiceAgent, registry.AnalyticAgent):
+    for cls in (HeuristicAgent, LanguageModelHeuristicAgent, ServiceAgent, AnalyticAgent):
         assert callable(getattr(cls, "close", None)), cls

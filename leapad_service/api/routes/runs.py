@@ -25,7 +25,7 @@ def _info(runs, run_id: str) -> RunInfo:
 @router.post("", response_model=RunInfo, status_code=201, dependencies=[ApiKeyDep])
 def start_run(runs: RunsDep, cases: CasesDep, req: RunRequest) -> RunInfo:
     """Start a run; every case must lie inside the configured case roots."""
-    from leapad_service.services.registry import agent_names
+    from leapad_service.agents.registry import agent_names
 
     if req.kind == "eval" and req.agent not in agent_names():
         raise HTTPException(422, f"unknown agent '{req.agent}'; choose one of: {', '.join(agent_names())}")
