@@ -25,7 +25,6 @@ import zlib
 from pathlib import Path, PurePosixPath
 
 from leapad_service.config import APISettings
-from leapad_service.errors import LeapadError
 from leapad_service.resources import scenarios_dir
 from leapad_service.sim.case import CaseError, check_contained, config_files, load_case
 from leapad_service.sim.case_files import OutsideError
@@ -39,11 +38,11 @@ MAX_FOLDER_CASES = 5_000
 _ABSOLUTE_PATH = re.compile(r"(?<![\w.])/[^\s:,'\"]+")
 
 
-class CaseRefError(LeapadError, ValueError):
+class CaseRefError(CaseError):
     """A case reference that is not a case inside the roots (the message never says which part failed)."""
 
 
-class BundleError(LeapadError, ValueError):
+class BundleError(CaseError):
     """An upload that is not an acceptable case bundle; the message says why."""
 
 

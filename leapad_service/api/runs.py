@@ -26,7 +26,7 @@ from sqlalchemy import func, select
 
 from leapad_service.api.models import RunInfo, RunRequest
 from leapad_service.config import Settings
-from leapad_service.errors import LeapadError
+from leapad_service.errors import NotFoundError, RunError
 from leapad_service.evaluation.results import FramesFileError, ResultsFileError, read_frames, read_run
 from leapad_service.memory.db import BankDatabase, absolute_url
 from leapad_service.memory.models import RunRow
@@ -34,11 +34,11 @@ from leapad_service.memory.models import RunRow
 log = logging.getLogger(__name__)
 
 
-class RunNotFoundError(LeapadError, KeyError):
+class RunNotFoundError(RunError, NotFoundError, KeyError):
     """No run with that id."""
 
 
-class RunFilesError(LeapadError, ValueError):
+class RunFilesError(RunError, ValueError):
     """A run's results or frame log is damaged; the message says which file and what is wrong."""
 
 
@@ -142,7 +142,7 @@ class RunsService:
         with self.db.session() as s:
             row = s.get(RunRow, run_id)
         if row is None:
-            raise RunNotFoundError(run_id)
+            raise RunNotFoundError(f"no run {run_id}")
         return row
 
     def _set(self, run_id: str, **values) -> None:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import hashlib
 import re
 
-from leapad_service.errors import LeapadError
+from leapad_service.errors import ModelError
 from leapad_service.schemas import MetaAction, SceneDescription
 
 SYSTEM_PROMPT = """\
@@ -66,7 +66,7 @@ _REPLY = re.compile(r"^\s*##\s*Reasoning\s*\n(?P<reasoning>.*?)\n\s*##\s*Decisio
 ACTIONS = tuple(MetaAction)
 
 
-class ReplyFormatError(LeapadError, ValueError):
+class ReplyFormatError(ModelError, ValueError):
     """A model reply that does not follow the required output format."""
 
 

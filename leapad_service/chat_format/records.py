@@ -14,7 +14,7 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from leapad_service.chat_format.prompt import SYSTEM_PROMPT, ReplyFormatError, format_reply, parse_reply
-from leapad_service.errors import LeapadError
+from leapad_service.errors import BankError
 from leapad_service.schemas import MemorySample, MemorySampleIn, SampleSource
 
 _META_FIELDS = ("source", "town", "case", "run_id", "sim_time", "caption", "prompt_id", "model", "route_ds",
@@ -22,7 +22,7 @@ _META_FIELDS = ("source", "town", "case", "run_id", "sim_time", "caption", "prom
                 "case_id", "case_hash")
 
 
-class ImportFormatError(LeapadError, ValueError):
+class ImportFormatError(BankError, ValueError):
     """A JSONL line that is not a usable chat-format sample; the message names the line."""
 
 

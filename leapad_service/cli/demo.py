@@ -26,7 +26,7 @@ from pathlib import Path
 from leapad_service.cli.demo_cache import StageCache, copy_sqlite, stage_key
 from leapad_service.cli.demo_report import Row, lift, lift_table, plot, route_row, seed_row, table
 from leapad_service.config import MemorySettings, Settings
-from leapad_service.errors import LeapadError
+from leapad_service.errors import ModelError
 from leapad_service.evaluation.accumulate import Accumulator, town_of
 from leapad_service.evaluation.cases import expand_cases
 from leapad_service.evaluation.evaluate import EvalJob, evaluate_many
@@ -71,7 +71,7 @@ def train_seed(job: tuple[int, dict, str, dict]) -> tuple[int, dict]:
         bank.close()
 
 
-class TrainingDied(LeapadError, RuntimeError):
+class TrainingDiedError(ModelError, RuntimeError):
     """A training worker process died (killed, out of memory) before it returned its checkpoint."""
 
 
@@ -80,7 +80,7 @@ def _train_all(memory: MemorySettings, jobs: dict[int, tuple[Path, TrainConfig]]
     metrics: dict[int, dict] = {}
 
     def died(job: tuple[int, dict, str, dict], _final: bool) -> None:
-        raise TrainingDied(f"the worker training seed {job[0]} died (killed, or out of memory?)")
+        raise TrainingDiedError(f"the worker training seed {job[0]} died (killed, or out of memory?)")
 
     run_supervised([(seed, payload, str(path), cfg.model_dump()) for seed, (path, cfg) in jobs.items()],
                    train_seed, workers, lambda _job, out: metrics.__setitem__(*out), died,

@@ -12,11 +12,11 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
-from leapad_service.errors import LeapadError
+from leapad_service.errors import RunError
 from leapad_service.evaluation.results import frames_file_name, frames_path
 
 
-class ReplayError(LeapadError, ValueError):
+class ReplayError(RunError, ValueError):
     """A replay that cannot be made; the message says why."""
 
 

@@ -9,7 +9,7 @@ from fastapi.responses import RedirectResponse
 from fastapi.staticfiles import StaticFiles
 
 from leapad_service.dashboard import auth, leaderboard_pages, memory_pages, run_pages
-from leapad_service.dashboard.web import DashboardContext, LoginRequired, PageError, login_required, page_error
+from leapad_service.dashboard.web import DashboardContext, LoginRequiredError, PageError, login_required, page_error
 
 router = APIRouter(prefix="/admin", include_in_schema=False)
 for _part in (auth, memory_pages, run_pages, leaderboard_pages):
@@ -27,5 +27,5 @@ def include_dashboard(app: FastAPI, ctx: DashboardContext) -> None:
     app.state.dashboard = ctx
     app.mount("/admin/static", StaticFiles(directory=Path(__file__).parent / "static"), name="dashboard-static")
     app.include_router(router)
-    app.add_exception_handler(LoginRequired, login_required)
+    app.add_exception_handler(LoginRequiredError, login_required)
     app.add_exception_handler(PageError, page_error)

@@ -1,6 +1,6 @@
 """What every dashboard page shares: its context, the login and CSRF checks, rendering, and its own errors.
 
-The dashboard raises only its own exceptions (:class:`LoginRequired`, :class:`PageError`) and handles only those,
+The dashboard raises only its own exceptions (:class:`LoginRequiredError`, :class:`PageError`) and handles only those,
 so the API's JSON error handling is untouched.
 """
 
@@ -18,7 +18,7 @@ from jinja2 import Environment, FileSystemLoader, select_autoescape
 from leapad_service.config import Settings
 from leapad_service.dashboard.present import fields
 from leapad_service.dashboard.sessions import Login, LoginThrottle, SessionStore
-from leapad_service.errors import LeapadError
+from leapad_service.errors import AuthError, LeapadError
 from leapad_service.jobs.store import JobStore
 from leapad_service.memory.bank import MemoryBank
 
@@ -49,7 +49,7 @@ class DashboardContext:
                    throttle=LoginThrottle(cfg.login_free_attempts, cfg.login_backoff_max_s))
 
 
-class LoginRequired(LeapadError):
+class LoginRequiredError(AuthError):
     """No live session: GET pages redirect to the login, other requests get 401."""
 
 
@@ -71,10 +71,10 @@ Ctx = Annotated[DashboardContext, Depends(get_context)]
 
 
 def current_login(request: Request, ctx: Ctx) -> Login:
-    """The request's live login; :class:`LoginRequired` otherwise."""
+    """The request's live login; :class:`LoginRequiredError` otherwise."""
     login = ctx.sessions.get(request.cookies.get(COOKIE))
     if login is None:
-        raise LoginRequired()
+        raise LoginRequiredError()
     return login
 
 
@@ -103,7 +103,7 @@ def render(name: str, login: Login | None = None, status: int = 200, **values) -
     return HTMLResponse(html, status_code=status)
 
 
-async def login_required(request: Request, _exc: LoginRequired) -> Response:
+async def login_required(request: Request, _exc: LoginRequiredError) -> Response:
     """Redirect GETs to the login page; refuse the rest."""
     if request.method == "GET":
         return RedirectResponse("/admin/login", status_code=303)

@@ -6,12 +6,12 @@ import glob
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from leapad_service.errors import LeapadError
+from leapad_service.sim.case import CaseError
 from leapad_service.sim.case_identity import case_id_for
 
 
-class CaseSelectionError(LeapadError, ValueError):
-    """A CASES argument that selects nothing, or two cases that would share an id."""
+class CaseSelectionError(CaseError):
+    """A CASES argument that selects nothing, or two cases that would share an id (a ``ValueError``, as before)."""
 
 
 @dataclass

@@ -18,7 +18,7 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from leapad_service.decision.analytic.agent import AnalyticAgent
-from leapad_service.errors import LeapadError
+from leapad_service.errors import RunError
 from leapad_service.evaluation.accumulate import town_of
 from leapad_service.evaluation.results import read_frames, read_run
 from leapad_service.memory.bank import MemoryBank
@@ -27,7 +27,7 @@ from leapad_service.schemas import CaseResult, CaseStatus, Frame, MemorySampleIn
 log = logging.getLogger(__name__)
 
 
-class RelabelError(LeapadError, ValueError):
+class RelabelError(RunError, ValueError):
     """A folder that holds no run to relabel, or a run of the Analytic Process itself."""
 
 

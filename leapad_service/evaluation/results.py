@@ -16,7 +16,7 @@ from pathlib import Path
 
 from pydantic import BaseModel, Field
 
-from leapad_service.errors import LeapadError
+from leapad_service.errors import RunError
 from leapad_service.evaluation.metrics import CSV_MEASURES, csv_measures, success
 from leapad_service.evaluation.summary import summarize
 from leapad_service.schemas import CaseResult, CaseStatus, Frame, InfractionType, RunSummary
@@ -31,11 +31,11 @@ class RunHeader(BaseModel):
     settings: dict = Field(default_factory=dict)
 
 
-class ResumeMismatchError(LeapadError, ValueError):
+class ResumeMismatchError(RunError, ValueError):
     """``--resume`` into a directory that holds another run."""
 
 
-class ResultsFileError(LeapadError, ValueError):
+class ResultsFileError(RunError, ValueError):
     """A results.json that is not a run's results (unreadable, or not in the schema)."""
 
 

@@ -6,13 +6,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from leapad_service.errors import LeapadError
+from leapad_service.errors import RunError
 from leapad_service.evaluation.metrics import key_of
 from leapad_service.evaluation.results import read_run
 from leapad_service.schemas import CaseResult
 
 
-class RunSetError(LeapadError, ValueError):
+class RunSetError(RunError, ValueError):
     """A path that is not a run: no results.json in it or in its subfolders, or one that mixes agents."""
 
 

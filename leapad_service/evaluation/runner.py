@@ -17,7 +17,7 @@ from pydantic import BaseModel, Field
 
 from leapad_service.agents.registry import make_agent
 from leapad_service.config import Settings
-from leapad_service.errors import LeapadError
+from leapad_service.errors import AgentError
 from leapad_service.evaluation.worker_pool import run_supervised
 from leapad_service.logs import log_context, setup_logging
 from leapad_service.schemas import CaseResult, CaseStatus, EndReason, FailureKind, Frame
@@ -57,7 +57,7 @@ _AGENT_CACHE = 6
 _PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 
 
-class AgentBuildError(LeapadError, RuntimeError):
+class AgentBuildError(AgentError, RuntimeError):
     """The agent cannot be built, so no case of the run can be driven."""
 
 

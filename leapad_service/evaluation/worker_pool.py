@@ -20,7 +20,7 @@ from multiprocessing.context import BaseContext
 from multiprocessing.process import BaseProcess
 from typing import Any, Generic, TypeVar
 
-from leapad_service.errors import LeapadError
+from leapad_service.errors import RunError
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -54,7 +54,7 @@ class _Raised:
     traceback: str
 
 
-class WorkerError(LeapadError, RuntimeError):
+class WorkerError(RunError, RuntimeError):
     """``fn`` raised in a worker process; the message carries the worker's traceback."""
 
 

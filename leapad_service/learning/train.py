@@ -22,7 +22,7 @@ from pydantic import BaseModel, Field
 from torch import nn
 
 from leapad_service.config import mask_url
-from leapad_service.errors import LeapadError
+from leapad_service.errors import ModelError
 from leapad_service.learning.calibration import expected_calibration_error, fit_temperature, softmax
 from leapad_service.learning.features import ACTIONS, Vocabulary
 from leapad_service.learning.memory_mix import MixConfig, calibrate, unit_rows
@@ -210,7 +210,7 @@ def save_checkpoint(out: Path, model: HeuristicNet, vocab: Vocabulary, cfg: Trai
     (out / "checkpoint.json").write_text(json.dumps(meta, indent=2) + "\n")
 
 
-class CheckpointError(LeapadError, ValueError):
+class CheckpointError(ModelError, ValueError):
     """A checkpoint folder that cannot be loaded; the message says why."""
 
 

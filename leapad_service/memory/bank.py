@@ -18,7 +18,7 @@ from sqlalchemy import delete, func, select, update
 from sqlalchemy.orm import Session
 
 from leapad_service.config import MemorySettings
-from leapad_service.errors import LeapadError
+from leapad_service.errors import BankError, NotFoundError
 from leapad_service.memory.db import BankDatabase, sqlite_path
 from leapad_service.memory.encoders import TextEncoder, make_encoder
 from leapad_service.memory.filters import SampleFilter
@@ -26,20 +26,16 @@ from leapad_service.memory.models import SampleRow
 from leapad_service.memory.search import IndexCache
 from leapad_service.schemas import MemorySample, MemorySampleIn, SearchHit
 
-__all__ = ["EncoderMismatchError", "MemoryBank", "MemoryBankError", "SampleFilter", "SampleNotFoundError",
-           "default_index_path", "to_sample"]
+__all__ = ["EncoderMismatchError", "MemoryBank", "SampleFilter", "SampleNotFoundError", "default_index_path",
+           "to_sample"]
 
 
-class MemoryBankError(LeapadError, RuntimeError):
-    """Base of the memory bank's errors."""
-
-
-class EncoderMismatchError(MemoryBankError):
+class EncoderMismatchError(BankError, RuntimeError):
     """The bank's vectors were made by another encoder or dimension."""
 
 
-class SampleNotFoundError(MemoryBankError, KeyError):
-    """No sample with that id."""
+class SampleNotFoundError(BankError, NotFoundError, RuntimeError, KeyError):
+    """No sample with that id (a ``RuntimeError`` and a ``KeyError`` as before the families)."""
 
 
 def default_index_path(url: str) -> Path | None:

@@ -27,12 +27,12 @@ from sqlalchemy.exc import ArgumentError, DatabaseError
 from sqlalchemy.orm import Session, sessionmaker
 from sqlalchemy.pool import ConnectionPoolEntry
 
-from leapad_service.errors import LeapadError
+from leapad_service.errors import BankError
 from leapad_service.memory.migrate import upgrade_database
 from leapad_service.memory.models import BankMeta, ChangeRow
 
 
-class BankFileError(LeapadError, RuntimeError):
+class BankFileError(BankError, RuntimeError):
     """The bank's database file exists but is empty, not SQLite, or damaged; the message says what to do."""
 
 

@@ -10,10 +10,10 @@ import httpx
 import numpy as np
 
 from leapad_service.config import EmbeddingsSettings
-from leapad_service.errors import LeapadError
+from leapad_service.errors import BankError
 
 
-class EncoderError(LeapadError, RuntimeError):
+class EncoderError(BankError, RuntimeError):
     """The encoder could not produce embeddings."""
 
 

@@ -11,7 +11,7 @@ from typing import Any, TypeVarTuple
 
 from sqlalchemy import Select
 
-from leapad_service.errors import LeapadError
+from leapad_service.errors import BankError
 from leapad_service.memory.models import SampleRow
 from leapad_service.schemas import MetaAction, SampleSource
 
@@ -25,7 +25,7 @@ WITHDRAWN_CHOICES = ("exclude", "include", "only")
 _Columns = TypeVarTuple("_Columns")
 
 
-class FilterError(LeapadError, ValueError):
+class FilterError(BankError, ValueError):
     """A query parameter that does not make a filter; the message names it."""
 
 

@@ -22,10 +22,10 @@ import faiss
 import numpy as np
 import numpy.typing as npt
 
-from leapad_service.errors import LeapadError
+from leapad_service.errors import BankError
 
 
-class IndexFileError(LeapadError, RuntimeError):
+class IndexFileError(BankError, RuntimeError):
     """The index file is missing, unreadable, or does not match its manifest."""
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import http.client
 from urllib.parse import urlsplit
 
-from leapad_service.errors import LeapadError
+from leapad_service.errors import ServiceError
 
 #: the errors a call can raise: transport failures and timeouts (OSError), protocol errors, bad replies
 CallError = (OSError, http.client.HTTPException)
@@ -21,7 +21,7 @@ _STALE = (http.client.RemoteDisconnected, BrokenPipeError, ConnectionResetError)
 _HEADERS = {"Content-Type": "application/json", "Accept": "application/json"}
 
 
-class ServiceReplyError(LeapadError, http.client.HTTPException):
+class ServiceReplyError(ServiceError, http.client.HTTPException):
     """The service answered with an error status, or with a body larger than allowed."""
 
 

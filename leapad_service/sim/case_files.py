@@ -46,7 +46,8 @@ _NODE_BYTES = 256
 
 
 class CaseError(LeapadError, ValueError):
-    """A case that cannot be run; the message says what to fix."""
+    """A case that cannot be run; the message says what to fix. Also the base of the case errors (references,
+    selections, uploads: see :mod:`leapad_service.errors`), every one a ``ValueError``."""
 
 
 class OutsideError(CaseError):

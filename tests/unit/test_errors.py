@@ -1,4 +1,4 @@
-"""The error hierarchy under LeapadError, and the failure kinds of unscored cases."""
+"""The error hierarchy under LeapadError (its families, the 404 mixin), and the failure kinds of unscored cases."""
 
 from __future__ import annotations
 
@@ -11,11 +11,12 @@ import pytest
 import leapad_service
 from leapad_service import errors
 from leapad_service.config import Settings
-from leapad_service.errors import LeapadError
+from leapad_service.errors import BankError, LeapadError, NotFoundError, RunError
 from leapad_service.evaluation.results import to_csv, to_markdown
 from leapad_service.evaluation.runner import AgentBuildError, EpisodeTask, check_agent, failed_result, run_task
 from leapad_service.evaluation.summary import summarize
 from leapad_service.memory.bank import SampleNotFoundError
+from leapad_service.memory.filters import FilterError
 from leapad_service.schemas import CaseResult, CaseStatus, FailureKind
 from leapad_service.sim.case import CaseError
 
@@ -29,7 +30,7 @@ def _exception_classes() -> dict[str, list[str]]:
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.ClassDef):
                 bases = [ast.unparse(b) for b in node.bases]
-                if any(re.search(r"(Error|Exception|LoginRequired)$", b) for b in bases):
+                if any(re.search(r"(Error|Exception)$", b) for b in bases):
                     found[node.name] = bases
     return found
 
@@ -47,6 +48,55 @@ def test_every_project_exception_derives_from_leapad_error():
 def test_the_documented_hierarchy_lists_exactly_the_package_errors():
     documented = set(re.findall(r"[├└]── (\w+)", errors.__doc__ or ""))
     assert documented == set(_exception_classes()) - {"LeapadError"}
+
+
+def _documented_parents() -> dict[str, str]:
+    """class -> the class the docstring's tree shows it under."""
+    parents: dict[str, str] = {}
+    stack = ["LeapadError"]  # stack[d]: the latest class at depth d
+    for line in (errors.__doc__ or "").splitlines():
+        if found := re.search(r"[├└]── (\w+)", line):
+            depth = found.start() // 4  # "    ├── " is depth 1, "    │   ├── " depth 2
+            del stack[depth:]
+            parents[found.group(1)] = stack[-1]
+            stack.append(found.group(1))
+    return parents
+
+
+def test_each_class_derives_from_the_class_it_is_documented_under():
+    classes = _exception_classes()
+    for name, parent in _documented_parents().items():
+        assert parent in classes[name], (name, parent, classes[name])
+
+
+FAMILIES = {"AgentError", "AuthError", "BankError", "CaseError", "ModelError", "RunError", "ServiceError"}
+
+
+def test_errors_are_grouped_in_families_not_flat():
+    # there were 26 directly under LeapadError (issue 30); besides the families only the 404 mixin, the
+    # dashboard's page error (it carries its own status) and, until they join AgentError, the registry's two
+    top = {name for name, parent in _documented_parents().items() if parent == "LeapadError"}
+    assert top - FAMILIES <= {"NotFoundError", "PageError", "UnknownAgentError", "AgentPluginError"}, sorted(top)
+
+
+def test_a_family_adds_no_builtin_base():
+    # so ``except RuntimeError`` never starts catching a FilterError because both are bank errors
+    families = [c for c in vars(errors).values() if isinstance(c, type) and issubclass(c, LeapadError)]
+    assert {c.__name__ for c in families} >= FAMILIES - {"CaseError"} | {"NotFoundError"}
+    for family in families:
+        assert family is LeapadError or family.__bases__ == (LeapadError,), family
+    assert issubclass(CaseError, ValueError)  # the case family: every member was a ValueError already
+    assert not issubclass(FilterError, RuntimeError) and issubclass(FilterError, BankError)
+
+
+def test_not_found_errors_read_as_their_message():
+    from leapad_service.api.runs import RunNotFoundError
+
+    missing = SampleNotFoundError("no memory sample 7")
+    assert str(missing) == "no memory sample 7"  # a KeyError's own str() would quote it
+    assert all(isinstance(missing, c) for c in (BankError, NotFoundError, KeyError, RuntimeError))
+    assert all(isinstance(RunNotFoundError("no run x"), c) for c in (RunError, NotFoundError, KeyError))
+    assert str(NotFoundError("a", "b")) == "('a', 'b')"
 
 
 def test_errors_keep_their_builtin_bases():

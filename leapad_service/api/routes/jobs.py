@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, HTTPException, Path, Query
+from fastapi import APIRouter, Path, Query
 
 from leapad_service.api.deps import JobsDep, Limit, Offset, ReadKeyDep
 from leapad_service.api.models import Page
 from leapad_service.api.security import CheckedRoute
+from leapad_service.errors import NotFoundError
 from leapad_service.jobs.store import JobStatus
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"], dependencies=[ReadKeyDep], route_class=CheckedRoute)
@@ -41,5 +42,5 @@ def get_job(jobs: JobsDep, job_id: JobId) -> dict:
     """One job with its history."""
     row = jobs.get(job_id)
     if row is None:
-        raise HTTPException(404, f"no job {job_id}")
+        raise NotFoundError(f"no job {job_id}")
     return job_view(row, full=True)

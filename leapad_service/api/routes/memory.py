@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, HTTPException, Query, Request
+from fastapi import APIRouter, Query, Request
 from fastapi.responses import Response, StreamingResponse
 from pydantic import FiniteFloat
 from starlette.concurrency import run_in_threadpool
@@ -15,7 +15,7 @@ from leapad_service.api.models import ChangedResponse, EditRequest, IdsRequest, 
 from leapad_service.api.security import CheckedRoute, lone_surrogate, refuse_lone_surrogates
 from leapad_service.chat_format.records import ImportFormatError, dump_record, parse_jsonl
 from leapad_service.memory.bank import SampleFilter, SampleNotFoundError
-from leapad_service.memory.filters import MAX_TEXT, MAX_TOWN, FilterError
+from leapad_service.memory.filters import MAX_TEXT, MAX_TOWN
 from leapad_service.schemas import MemorySample, MemorySampleIn, MetaAction, SampleSource, SearchHit
 
 router = APIRouter(tags=["memory"], route_class=CheckedRoute)
@@ -25,10 +25,8 @@ Text = Annotated[str | None, Query(max_length=MAX_TEXT)]
 
 
 def _filter(**q) -> SampleFilter:
-    try:
-        return SampleFilter.from_query({k: None if v is None else str(getattr(v, "value", v)) for k, v in q.items()})
-    except FilterError as exc:
-        raise HTTPException(422, str(exc)) from exc
+    # a FilterError answers 422 with its message (api.errors), as a missing sample answers 404
+    return SampleFilter.from_query({k: None if v is None else str(getattr(v, "value", v)) for k, v in q.items()})
 
 
 @router.get("/v1/memory", response_model=Page, dependencies=[ReadKeyDep])
@@ -52,10 +50,7 @@ def memory_stats(bank: BankDep) -> dict:
 @router.get("/v1/memory/{sample_id}", response_model=MemorySample, dependencies=[ReadKeyDep])
 def get_sample(bank: BankDep, sample_id: SampleId) -> MemorySample:
     """One sample."""
-    try:
-        return bank.get(sample_id)
-    except SampleNotFoundError as exc:
-        raise HTTPException(404, f"no memory sample {sample_id}") from exc
+    return bank.get(sample_id)
 
 
 @router.post("/v1/memory", response_model=MemorySample, status_code=201, dependencies=[ApiKeyDep])
@@ -69,11 +64,8 @@ def create_sample(bank: BankDep, sample: MemorySampleIn) -> MemorySample:
 @router.patch("/v1/memory/{sample_id}", response_model=MemorySample, dependencies=[ApiKeyDep])
 def edit_sample(bank: BankDep, sample_id: SampleId, req: EditRequest) -> MemorySample:
     """Change reasoning, decision or caption (a new caption is re-embedded)."""
-    try:
-        out = bank.edit(sample_id, reasoning=req.reasoning, decision=req.decision.value if req.decision else None,
-                        caption=req.caption)
-    except SampleNotFoundError as exc:
-        raise HTTPException(404, f"no memory sample {sample_id}") from exc
+    out = bank.edit(sample_id, reasoning=req.reasoning, decision=req.decision.value if req.decision else None,
+                    caption=req.caption)
     bank.flush()
     return out
 
@@ -82,7 +74,7 @@ def edit_sample(bank: BankDep, sample_id: SampleId, req: EditRequest) -> MemoryS
 def delete_sample(bank: BankDep, sample_id: SampleId) -> Response:
     """Remove a sample for good."""
     if not bank.delete([sample_id]):
-        raise HTTPException(404, f"no memory sample {sample_id}")
+        raise SampleNotFoundError(f"no memory sample {sample_id}")
     bank.flush()
     return Response(status_code=204)
 
@@ -126,13 +118,11 @@ async def import_jsonl(bank: BankDep, request: Request) -> ImportResponse:
 
 
 def _import(bank, text: str) -> ImportResponse:
-    try:
+    try:  # an ImportFormatError answers 422, "nothing imported: " and its message (api.errors)
         samples = list(parse_jsonl(text))
-    except ImportFormatError as exc:
-        raise HTTPException(422, f"nothing imported: {str(exc)[:500]}") from exc
     except UnicodeEncodeError as exc:  # the chat format hashes its text: a lone surrogate stops it there
-        raise HTTPException(422, f"nothing imported: {_surrogate_line(text)} holds a lone UTF-16 surrogate "
-                                 "(\\ud800-\\udfff): not Unicode text") from exc
+        raise ImportFormatError(f"{_surrogate_line(text)} holds a lone UTF-16 surrogate (\\ud800-\\udfff): "
+                                "not Unicode text") from exc
     for n, sample in enumerate(samples, 1):
         refuse_lone_surrogates(sample.model_dump(mode="python"), f"nothing imported: record {n}")
     _, added = bank.add_counted(samples)

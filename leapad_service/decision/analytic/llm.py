@@ -15,11 +15,11 @@ from leapad_service.chat_format.prompt import (
 )
 from leapad_service.config import LLMSettings
 from leapad_service.decision.analytic.response_cache import ResponseCache, cache_key
-from leapad_service.errors import LeapadError
+from leapad_service.errors import ServiceError
 from leapad_service.schemas import Decision, SceneDescription
 
 
-class LLMError(LeapadError, RuntimeError):
+class LLMError(ServiceError, RuntimeError):
     """The endpoint failed, answered in the wrong shape, or the reply stayed unparsable after a repair."""
 
 

@@ -9,10 +9,10 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from leapad_service.chat_format.shots import HEURISTIC_SYSTEM_PROMPT, Shot, messages
-from leapad_service.errors import LeapadError
+from leapad_service.errors import ModelError
 
 
-class PromptBudgetError(LeapadError, ValueError):
+class PromptBudgetError(ModelError, ValueError):
     """The system prompt and the current scene alone do not fit the model's context."""
 
 
