@@ -36,6 +36,7 @@ nav:
   - Getting started: getting-started.md
   - SUMO inputs and case identity: inputs.md
   - Agents and evaluation: agents.md
+  - Agent plugins: plugins.md
   - Metrics and comparisons: metrics.md
   - The two processes: processes.md
   - Memory bank: memory.md

@@ -86,8 +86,8 @@ class Declaration:
             detail = " ".join(f"{type(exc).__name__}: {exc}".split())  # one line, whatever the message holds
             raise AgentPluginError(f"{self} cannot be loaded: {detail}") from exc
         if not callable(factory):
-            raise AgentPluginError(f"{self} names a {type(factory).__name__}, not a factory: it must name a "
-                                   "callable that takes the settings and returns an agent")
+            raise AgentPluginError(f"{self} names a value of type {type(factory).__name__}, not a factory: it must "
+                                   "name a callable that takes the settings and returns an agent")
         return cast(AgentFactory, factory)
 
     def describe(self) -> str:
@@ -132,8 +132,8 @@ class Catalog:
                                    ": uninstall all but one")
         agent = declared[0].load()(settings)
         if not isinstance(agent, Agent):  # caught here, not as an AttributeError in the middle of an episode
-            raise AgentPluginError(f"{declared[0]} built a {type(agent).__name__}, which lacks part of the Agent "
-                                   "protocol (name, native_driver, perceives, reset, decide, close)")
+            raise AgentPluginError(f"{declared[0]} built an object of type {type(agent).__name__}, which lacks part "
+                                   "of the Agent protocol (name, native_driver, perceives, reset, decide, close)")
         return agent
 
     def rows(self) -> list[AgentRow]:

@@ -60,8 +60,8 @@ def test_a_builtin_name_wins_over_a_plugin_with_a_warning(tmp_path, caplog):
 @pytest.mark.parametrize("target, problem", [
     ("leapad_no_such_module:Agent", "cannot be loaded: ModuleNotFoundError: No module named 'leapad_no_such_module'"),
     ("leapad_service.decision.reference:NoSuchAgent", "cannot be loaded: AttributeError"),
-    ("math:pi", "names a float, not a factory"),
-    ("builtins:repr", "built a str, which lacks part of the Agent protocol"),
+    ("math:pi", "names a value of type float, not a factory"),
+    ("builtins:repr", "built an object of type str, which lacks part of the Agent protocol"),
 ])
 def test_a_broken_plugin_fails_alone_in_one_line_naming_it(tmp_path, target, problem):
     found = catalog([*_builtins(), *_plugin(tmp_path, "leapad-broken", "0.1", broken=target)])
