@@ -19,8 +19,9 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
 
     LeapadError (Exception)
     ├── AgentError                                errors: base of the errors of finding and building agents
-    │   └── AgentBuildError (RuntimeError)        evaluation.runner: the agent cannot be built
-    ├── AgentPluginError (RuntimeError)           agents.registry: a plugin agent that cannot be loaded or built
+    │   ├── AgentBuildError (RuntimeError)        evaluation.runner: the agent cannot be built
+    │   ├── AgentPluginError (RuntimeError)       agents.registry: a plugin's entry point that builds no agent
+    │   └── UnknownAgentError (ValueError)        agents.registry: the agent name is not registered
     ├── AuthError                                 errors: base of the login errors
     │   └── LoginRequiredError                    dashboard.web: no live session (redirect or 401)
     ├── BankError                                 errors: base of the memory bank's errors
@@ -56,11 +57,10 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     │   │                                         api.runs: no run with that id
     │   ├── RunSetError (ValueError)              evaluation.run_sets: no results.json, mixed agents
     │   └── WorkerError (RuntimeError)            evaluation.worker_pool: the work raised in a worker
-    ├── ServiceError                              errors: base of the errors of services called
-    │   ├── LLMError (RuntimeError)               decision.analytic.llm: endpoint failed, or reply unparsable
-    │   └── ServiceReplyError (http.client.HTTPException)
-    │                                             services.transport: error status, or a body over the limit
-    └── UnknownAgentError (ValueError)            agents.registry: the agent name is not registered
+    └── ServiceError                              errors: base of the errors of services called
+        ├── LLMError (RuntimeError)               decision.analytic.llm: endpoint failed, or reply unparsable
+        └── ServiceReplyError (http.client.HTTPException)
+                                                  services.transport: error status, or a body over the limit
 
 ``tests/unit/test_errors.py`` checks that this list and the classes in the package agree, and that a family
 adds no builtin base.

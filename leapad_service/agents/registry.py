@@ -20,7 +20,7 @@ from importlib.metadata import EntryPoint, entry_points
 from typing import cast
 
 from leapad_service.config import Settings
-from leapad_service.errors import LeapadError
+from leapad_service.errors import AgentError
 from leapad_service.sim.agent import Agent
 
 AgentFactory = Callable[[Settings], Agent]
@@ -34,11 +34,11 @@ GATED_AGENTS = ("heuristic", "heuristic-lm")
 log = logging.getLogger(__name__)
 
 
-class UnknownAgentError(LeapadError, ValueError):
+class UnknownAgentError(AgentError, ValueError):
     """The agent name is not registered."""
 
 
-class AgentPluginError(LeapadError, RuntimeError):
+class AgentPluginError(AgentError, RuntimeError):
     """An agent's entry point cannot be loaded, names no factory, builds no agent, or shares its name with
     another plugin's."""
 
