@@ -225,6 +225,10 @@ class GateSettings(BaseModel):
     enabled: bool = Field(True, description="gate System I's decisions (`leapad eval --no-gate`: System I alone)")
     min_confidence: float = Field(
         0.6, ge=0, le=1, description="escalate when System I's calibrated probability of its action is below this")
+    doubt: Literal["caution", "action"] = Field(
+        "caution", description="which confidence the threshold applies to: caution, System I's probability that "
+                               "no more cautious action is called for (doubt between two speeds that are both safe "
+                               "is not escalated); action, its probability of the action it proposed")
     ttc_s: float = Field(2.0, ge=0, description="escalate an action that keeps speed with a time to collision under "
                                                 "this [s]")
     learn: bool = Field(True, description="store System II's answers to escalated frames in the memory bank after "

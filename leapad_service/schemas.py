@@ -156,6 +156,9 @@ class Decision(BaseModel):
     scene: SceneDescription | None = Field(None, description="the scene the decision was made on")
     confidence: float | None = Field(None, description="System I: its calibrated probability of the action it "
                                      "proposed; None for agents without a distribution")
+    action_probs: dict[MetaAction, float] | None = Field(
+        None, description="System I: its calibrated distribution over the meta-actions (memories mixed in), from "
+                          "which the gate reads how sure it is that its action is cautious enough")
     escalated: bool = Field(False, description="the gate handed this frame to System II, which decided it")
     escalation: str | None = Field(None, description="why the gate escalated (the failed checks, '; '-joined)")
     proposal: MetaAction | None = Field(None, description="escalated frames: the action System I had proposed")
@@ -238,6 +241,7 @@ class Frame(BaseModel):
     fallback: str | None = None
     cache_hit: bool | None = None
     confidence: float | None = None
+    action_probs: dict[MetaAction, float] | None = None
     escalated: bool = False
     escalation: str | None = None
     proposal: MetaAction | None = None

@@ -84,11 +84,31 @@ def hard_constraint_failures(action: MetaAction, scene: SceneDescription, rules:
     return list(dict.fromkeys(failures))
 
 
+#: how cautious each speed action is: System II answering with a higher one is what the gate guards against
+CAUTION = {MetaAction.AC: 0, MetaAction.IDLE: 1, MetaAction.DC: 2, MetaAction.STOP: 3}
+
+
+def cautious_enough(action: MetaAction, probs: dict[MetaAction, float]) -> float:
+    """System I's probability that no more cautious action than ``action`` is called for: the mass of the
+    actions at most as cautious as it. Doubt between AC and IDLE leaves a DC as sure as DC alone; doubt whether
+    to brake does not. A lane change has no place on that scale: its own probability."""
+    level = CAUTION.get(action)
+    if level is None:
+        return probs.get(action, 0.0)
+    return min(1.0, sum(p for a, p in probs.items() if a in CAUTION and CAUTION[a] <= level))
+
+
 def check(action: MetaAction, confidence: float | None, scene: SceneDescription, rules: RulesSettings,
-          gate: GateSettings, v_max: float) -> GateVerdict:
-    """The gate's verdict on System I proposing ``action`` with ``confidence`` (None: the model gave no
-    distribution, so only the hard constraints are checked)."""
+          gate: GateSettings, v_max: float, probs: dict[MetaAction, float] | None = None) -> GateVerdict:
+    """The gate's verdict on System I proposing ``action`` with ``confidence``, its calibrated probability, and
+    ``probs``, its distribution over the actions (None for either: the model gave none, and only the hard
+    constraints are checked). ``gate.doubt`` says which confidence is held against ``gate.min_confidence``."""
     reasons = hard_constraint_failures(action, scene, rules, gate, v_max)
-    if confidence is not None and confidence < gate.min_confidence:
+    if gate.doubt == "caution" and probs is not None:
+        sure = cautious_enough(action, probs)
+        if sure < gate.min_confidence:
+            reasons.append(f"System I's confidence that nothing more cautious than {action.value} is called for, "
+                           f"{sure:.2f}, is under {gate.min_confidence:g}")
+    elif confidence is not None and confidence < gate.min_confidence:
         reasons.append(f"System I's confidence {confidence:.2f} is under {gate.min_confidence:g}")
     return GateVerdict(tuple(reasons))

@@ -50,7 +50,8 @@ class GatedAgent:
         scene = proposal.scene
         if scene is None or proposal.fallback:  # nothing to check, or a fallback (the rules) already answered
             return proposal
-        verdict = check(proposal.action, proposal.confidence, scene, self._rules, self._gate, self._v_max)
+        verdict = check(proposal.action, proposal.confidence, scene, self._rules, self._gate, self._v_max,
+                        proposal.action_probs)
         if not verdict.escalate:
             return proposal
         decision = self.system2.decide_scene(scene)
@@ -58,7 +59,8 @@ class GatedAgent:
         decision.reasoning = (f"Escalated to System II ({reasons}); System I had proposed {proposal.action.value}."
                               f"\n{decision.reasoning}")
         return decision.model_copy(update={"escalated": True, "escalation": reasons, "proposal": proposal.action,
-                                           "confidence": proposal.confidence, "memories": proposal.memories})
+                                           "confidence": proposal.confidence, "action_probs": proposal.action_probs,
+                                           "memories": proposal.memories})
 
 
 def behind_gate(system1: Agent, settings: Settings) -> Agent:

@@ -140,6 +140,7 @@ class HeuristicAgent:
         decision = Decision(action=action, reasoning=self._explain(scene, hits, attention, probs, action, shares),
                             memories=[int(self.memory.ids[r]) for r in rows], backend="heuristic",
                             model=self.model_name, scene=scene, confidence=round(float(probs.max()), 4),
+                            action_probs={a: round(float(p), 4) for a, p in zip(ACTIONS, probs)},
                             memory_shares=shares, model_action=alone if alone is not action else None)
         obj = key_object(scene)
         decision.objects = [obj.id] if obj else []

@@ -104,6 +104,7 @@ class LanguageModelHeuristicAgent:
                               for smp in samples], dtype=bool), self.mix)
         action = ACTIONS[int(mixed.probs.argmax())]
         decision.confidence = round(float(mixed.probs.max()), 4)
+        decision.action_probs = {a: round(float(p), 4) for a, p in zip(ACTIONS, mixed.probs)}
         decision.memory_shares = {int(s.id): round(float(w), 4) for s, w in zip(samples, mixed.shares) if w > 0}
         if action is not decision.action:
             decision.model_action, decision.action = decision.action, action

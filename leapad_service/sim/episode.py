@@ -122,6 +122,7 @@ def run_episode(spec: CaseSpec, agent: Agent, settings: Settings, seed: int) -> 
                     caption=scene.caption if scene else "", objects=decision.objects, memories=decision.memories,
                     backend=decision.backend, model=decision.model, prompt_id=decision.prompt_id,
                     fallback=decision.fallback, cache_hit=decision.cache_hit, confidence=decision.confidence,
+                    action_probs=decision.action_probs,
                     escalated=decision.escalated, escalation=decision.escalation, proposal=decision.proposal,
                     memory_shares=decision.memory_shares, model_action=decision.model_action,
                 )

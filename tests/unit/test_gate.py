@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from leapad_service.config import GateSettings, RulesSettings, Settings
-from leapad_service.decision.gate import check, speed_after, stopping_distance
+from leapad_service.decision.gate import cautious_enough, check, speed_after, stopping_distance
 from leapad_service.learning.calibration import expected_calibration_error, fit_temperature, softmax
 from leapad_service.learning.gated import GatedAgent
 from leapad_service.schemas import (
@@ -89,6 +89,24 @@ def test_low_confidence_escalates_and_no_distribution_checks_constraints_only():
     assert verdict.reasons == ("System I's confidence 0.41 is under 0.6",)
     assert not check(MetaAction.AC, None, scene(), RULES, GATE, 8.3).escalate
     assert not check(MetaAction.AC, 0.41, scene(), RULES, GateSettings(min_confidence=0.4), 8.3).escalate
+
+
+AC, IDLE, DC, STOP = MetaAction.AC, MetaAction.IDLE, MetaAction.DC, MetaAction.STOP
+
+
+def test_doubt_between_two_safe_speeds_is_not_doubt_about_braking():
+    torn = {AC: 0.48, IDLE: 0.47, DC: 0.04, STOP: 0.01}
+    assert cautious_enough(IDLE, torn) == pytest.approx(0.95)
+    assert cautious_enough(AC, torn) == pytest.approx(0.48)
+    assert cautious_enough(STOP, torn) == pytest.approx(1.0)
+    assert cautious_enough(MetaAction.LCL, {**torn, MetaAction.LCL: 0.3}) == pytest.approx(0.3)
+    assert not check(IDLE, 0.48, scene(), RULES, GATE, 8.3, torn).escalate  # the max alone, 0.48, would escalate
+    brake = {AC: 0.1, IDLE: 0.45, DC: 0.4, STOP: 0.05}
+    verdict = check(IDLE, 0.45, scene(), RULES, GATE, 8.3, brake)
+    assert verdict.reasons == ("System I's confidence that nothing more cautious than IDLE is called for, 0.55, "
+                               "is under 0.6",)
+    # the old reading, the probability of the proposed action, where asked for
+    assert check(IDLE, 0.48, scene(), RULES, GateSettings(doubt="action"), 8.3, torn).escalate
 
 
 class _Proposer:
