@@ -73,10 +73,10 @@ FAMILIES = {"AgentError", "AuthError", "BankError", "CaseError", "ModelError", "
 
 
 def test_errors_are_grouped_in_families_not_flat():
-    # there were 26 directly under LeapadError (issue 30); besides the families only the 404 mixin, the
-    # dashboard's page error (it carries its own status) and, until they join AgentError, the registry's two
+    # there were 26 directly under LeapadError (issue 30); besides the families only the 404 mixin and the
+    # dashboard's page error (it carries its own status)
     top = {name for name, parent in _documented_parents().items() if parent == "LeapadError"}
-    assert top - FAMILIES <= {"NotFoundError", "PageError", "UnknownAgentError", "AgentPluginError"}, sorted(top)
+    assert top - FAMILIES <= {"NotFoundError", "PageError"}, sorted(top)
 
 
 def test_a_family_adds_no_builtin_base():
