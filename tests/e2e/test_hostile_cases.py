@@ -58,7 +58,9 @@ def test_a_case_whose_config_names_outputs_writes_nothing_outside_its_run(tmp_pa
     cfg.write_text(cfg.read_text().replace("</configuration>", extra))
     run_dir = tmp_path / "run"
     run_dir.mkdir()
-    args = sumo_args(load_case(cfg), Settings(), 1)
+    # our own output, the SSM device's, goes into the run too (start_case makes its folder; sumo_args does not)
+    (run_dir / "ssm").mkdir()
+    args = sumo_args(load_case(cfg), Settings(ssm={"dir": str(run_dir / "ssm")}), 1)
     done = subprocess.run([sumo_binary(), *args], cwd=run_dir, capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert list(outside.iterdir()) == [] and not (tmp_path.parent / "summary.xml").exists()
