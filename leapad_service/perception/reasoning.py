@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from leapad_service.schemas import (
+    Conflict,
     ConflictKind,
     CriticalObject,
     EgoState,
@@ -62,8 +63,7 @@ def _pedestrian(obj: CriticalObject) -> str:
     return "Walking away from your path: no conflict once they are clear."
 
 
-def _conflict(obj: CriticalObject) -> str:
-    c = obj.conflict
+def _conflict(obj: CriticalObject, c: Conflict) -> str:
     if c.kind is ConflictKind.CUT_IN:
         return "Changing into your lane ahead (cut-in): let it in and be ready to brake."
     if c.kind is ConflictKind.PREDICTED:
@@ -98,7 +98,7 @@ def object_reasoning(obj: CriticalObject, oncoming: bool = False) -> str:
             return "Slower than you on your path: reduce speed to keep a two-second gap."
         return "Moving ahead on your path: follow it at a safe distance."
     if obj.conflict is not None:
-        return _conflict(obj)
+        return _conflict(obj, obj.conflict)
     if obj.category is ObjectCategory.BICYCLE:
         return "A cyclist whose path does not meet yours: pass with a safe lateral distance."
     if obj.lane is LaneRelation.OPPOSITE:

@@ -214,6 +214,7 @@ class RelationFinder:
         towards = -along if offset > 0 else along
         half = self._corridor(obj)
         distance = abs(offset) - half  # < 0: inside the ego's path, by that much
+        t_other: float | None
         if distance <= 0.0:
             exit_ = half - offset if along > MOVING else half + offset if along < -MOVING else half - abs(offset)
             t_other = 0.0

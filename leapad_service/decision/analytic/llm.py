@@ -16,7 +16,7 @@ from leapad_service.chat_format.prompt import (
 from leapad_service.config import LLMSettings
 from leapad_service.decision.analytic.response_cache import ResponseCache, cache_key
 from leapad_service.errors import ServiceError
-from leapad_service.schemas import Decision, SceneDescription
+from leapad_service.schemas import Decision, MetaAction, SceneDescription
 
 
 class LLMError(ServiceError, RuntimeError):
@@ -86,10 +86,14 @@ class LLMBackend:
     def decide(self, scene: SceneDescription) -> Decision:
         """Ask for a decision; an unparsable reply gets one repair request, then :class:`LLMError`."""
         text = user_message(scene)
-        key = None if self.cache is None else cache_key(self._model_key, self.prompt_id, text)
-        cached = None if key is None else self.cache.get(key)
+        key: str | None = None
+        cached: tuple[str, MetaAction] | None = None
+        if self.cache is not None:
+            key = cache_key(self._model_key, self.prompt_id, text)
+            cached = self.cache.get(key)
         if cached is not None:
-            return self._decision(*cached, cache_hit=True)
+            reasoning, action = cached
+            return self._decision(reasoning, action, cache_hit=True)
         messages = [{"role": "system", "content": self.system_prompt}, {"role": "user", "content": text}]
         reply = self.complete(messages)
         try:
@@ -102,10 +106,10 @@ class LLMBackend:
                 reasoning, action = parse_reply(reply)
             except ReplyFormatError as second:
                 raise LLMError(f"unparsable reply after one repair request: {second}") from second
-        if key is not None:
+        if self.cache is not None and key is not None:
             self.cache.put(key, reasoning, action)
         return self._decision(reasoning, action, cache_hit=None if key is None else False)
 
-    def _decision(self, reasoning: str, action, cache_hit: bool | None) -> Decision:
+    def _decision(self, reasoning: str, action: MetaAction, cache_hit: bool | None) -> Decision:
         return Decision(action=action, reasoning=reasoning, backend=self.backend, model=self.cfg.model,
                         prompt_id=self.prompt_id, cache_hit=cache_hit)

@@ -26,8 +26,9 @@ def pedestrian_bounds(k: Kinematics, obj: CriticalObject, scene: SceneDescriptio
     in_path = c.other_distance <= 0.0
     t_in, t_out = k.occupancy(scene, c)
     towards = c.other_time is not None and not in_path
-    if towards and not (c.other_time < t_out + cfg.pedestrian_margin_s and
-                        obj.speed > 0.0 and (c.other_exit / obj.speed) > t_in - cfg.pedestrian_margin_s):
+    if towards and c.other_time is not None and not (c.other_time < t_out + cfg.pedestrian_margin_s and
+                                                     obj.speed > 0.0 and
+                                                     (c.other_exit / obj.speed) > t_in - cfg.pedestrian_margin_s):
         towards = False  # the ego is clearly through before they arrive, or they are clear before it comes
     if in_path or towards:
         speed = k.stop_before(scene, c) if c.ego_distance > 0.0 else 0.0

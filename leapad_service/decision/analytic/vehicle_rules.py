@@ -60,6 +60,8 @@ def oncoming_bounds(k: Kinematics, obj: CriticalObject, gap: float, scene: Scene
 def conflict_bounds(k: Kinematics, obj: CriticalObject, scene: SceneDescription) -> list[Bound]:
     """A vehicle whose path meets the ego's at a junction or by a lane change."""
     c, cfg = obj.conflict, k.cfg
+    if c is None:
+        raise ValueError(f"{obj.id} has no conflict: conflict_bounds is for the objects whose path meets the ego's")
     if c.ego_exit + scene.ego_length <= 0.0:
         return []  # the ego has left the conflict area
     length = obj.box.length if obj.box else 4.5
@@ -136,6 +138,8 @@ def beside_straight_path(obj: CriticalObject, scene: SceneDescription) -> bool:
 def predicted_bounds(k: Kinematics, obj: CriticalObject, scene: SceneDescription) -> list[Bound]:
     """A road user whose present course takes it into the ego's path within the prediction horizon."""
     c = obj.conflict
+    if c is None:
+        raise ValueError(f"{obj.id} has no conflict: predicted_bounds is for the objects predicted into the ego's path")
     if c.other_time is None or c.other_time > 3.0:
         return []
     t_in, t_out = k.occupancy(scene, c)
