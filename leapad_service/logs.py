@@ -38,8 +38,9 @@ def log_context(run_id: str | None = None, case_id: str | None = None) -> Iterat
 
 class _ContextFilter(logging.Filter):
     def filter(self, record: logging.LogRecord) -> bool:
-        record.run_id, record.case_id = _run_id.get(), _case_id.get()
-        parts = [f"run={record.run_id}" if record.run_id else "", f"case={record.case_id}" if record.case_id else ""]
+        run_id, case_id = _run_id.get(), _case_id.get()
+        record.run_id, record.case_id = run_id, case_id
+        parts = [f"run={run_id}" if run_id else "", f"case={case_id}" if case_id else ""]
         record.where = f" [{' '.join(p for p in parts if p)}]" if any(parts) else ""
         return True
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TypedDict
 
 from fastapi import FastAPI
 from fastapi.exceptions import RequestValidationError
@@ -21,8 +22,15 @@ from leapad_service.dashboard import DashboardContext, include_dashboard
 from leapad_service.jobs.store import JobStore
 from leapad_service.memory.bank import MemoryBank
 
+
+class ServerOptions(TypedDict):
+    """The keyword arguments of uvicorn.run that :data:`SERVER_OPTIONS` sets."""
+
+    proxy_headers: bool
+
+
 #: uvicorn options the API is served with: the app alone decides which proxies to believe (see create_app)
-SERVER_OPTIONS = {"proxy_headers": False}
+SERVER_OPTIONS: ServerOptions = {"proxy_headers": False}
 
 
 def create_app(settings: Settings) -> FastAPI:

@@ -64,8 +64,9 @@ def _short(value) -> object:
     return text if len(text) <= MAX_ECHO else f"{text[:MAX_ECHO]}... ({len(text)} characters)"
 
 
-async def validation_error(_request: Request, exc: RequestValidationError) -> JSONResponse:
+async def validation_error(_request: Request, exc: Exception) -> JSONResponse:
     """422 with the errors' locations and messages; inputs are cut short, so a 30 MB body is not sent back."""
+    assert isinstance(exc, RequestValidationError)  # Starlette types every handler as one of Exception
     errors = exc.errors()
     detail = [{"type": e.get("type"), "loc": list(e.get("loc", ())), "msg": str(e.get("msg"))[:MAX_ECHO],
                **({"input": _short(e["input"])} if "input" in e else {})} for e in errors[:MAX_ERRORS]]

@@ -13,7 +13,7 @@ from leapad_service.dashboard.run_index import RunEntry, find_run, list_runs, re
 from leapad_service.dashboard.web import Ctx, LoginDep, PageError, render
 from leapad_service.evaluation.compare import Change, compare
 from leapad_service.evaluation.leaderboard import COLUMNS, RunRow, expert_for, leaderboard_row, sort_rows
-from leapad_service.evaluation.results import FramesFileError, read_frames
+from leapad_service.evaluation.results import FramesFileError, RunDocument, read_frames
 from leapad_service.evaluation.run_sets import RunSet
 
 router = APIRouter()
@@ -60,6 +60,12 @@ def _readable(ctx, run_id: str) -> RunEntry:
     return entry
 
 
+def _doc(entry: RunEntry) -> RunDocument:
+    """The document of an entry from :func:`_readable`."""
+    assert entry.doc is not None
+    return entry.doc
+
+
 def _expert_entry(entry: RunEntry, entries: list[RunEntry]) -> RunEntry | None:
     by_id = {e.id: e for e in entries}
     found = expert_for(run_set(entry), [run_set(e) for e in entries])
@@ -88,6 +94,7 @@ def compare_page(ctx: Ctx, login: LoginDep, a: RunId, b: RunId,
     """Run B against run A, paired by case and seed: each measure with intervals, the routes whose outcome
     changed, the per-route differences, and with ``case`` that route's speed profiles."""
     run_a, run_b = _readable(ctx, a), _readable(ctx, b)
+    run_e: RunEntry | None
     if expert:
         run_e = _readable(ctx, expert)
     else:
@@ -109,14 +116,14 @@ def _png(data: bytes, name: str) -> Response:
 def ds_plot(ctx: Ctx, _login: LoginDep, run: RunId) -> Response:
     """DS per route of one run, coloured by outcome."""
     entry = _readable(ctx, run)
-    return _png(ds_per_route_png(entry.id, entry.doc.cases), "ds-per-route.png")
+    return _png(ds_per_route_png(entry.id, _doc(entry).cases), "ds-per-route.png")
 
 
 @router.get("/plots/ssm.png")
 def ssm_plot(ctx: Ctx, _login: LoginDep, run: Annotated[list[str], Query(max_length=SSM_PLOT_RUNS)]) -> Response:
     """The SSM distributions (minimum TTC, maximum DRAC per episode) of the runs named."""
     entries = [_readable(ctx, r) for r in run]
-    return _png(ssm_png([(e.id, e.doc.cases) for e in entries]), "ssm.png")
+    return _png(ssm_png([(e.id, _doc(e).cases) for e in entries]), "ssm.png")
 
 
 @router.get("/plots/speed.png")
@@ -124,12 +131,12 @@ def speed_plot(ctx: Ctx, _login: LoginDep, case: RunId, run: Annotated[list[str]
     """One case's speed against distance, one line per run named (its recorded decisions)."""
     series = []
     for entry in (_readable(ctx, r) for r in run):
-        record = next((c for c in entry.doc.cases if c.case_id == case), None)
+        record = next((c for c in _doc(entry).cases if c.case_id == case), None)
         if record is None:
             raise PageError(404, f"run {entry.id} has no case {case}")
         try:
             frames = read_frames(entry.path, record.case)
         except FramesFileError as exc:
             raise PageError(409, str(exc)) from exc
-        series.append((f"{entry.id} ({entry.doc.run.agent})", frames))
+        series.append((f"{entry.id} ({_doc(entry).run.agent})", frames))
     return _png(speed_profile_png(case, series), "speed-profile.png")

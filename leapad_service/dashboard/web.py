@@ -103,13 +103,14 @@ def render(name: str, login: Login | None = None, status: int = 200, **values) -
     return HTMLResponse(html, status_code=status)
 
 
-async def login_required(request: Request, _exc: LoginRequiredError) -> Response:
-    """Redirect GETs to the login page; refuse the rest."""
+async def login_required(request: Request, _exc: Exception) -> Response:
+    """Redirect GETs to the login page; refuse the rest (the handler of :class:`LoginRequiredError`)."""
     if request.method == "GET":
         return RedirectResponse("/admin/login", status_code=303)
     return render("error.html", status=401, message="log in at /admin/login")
 
 
-async def page_error(_request: Request, exc: PageError) -> Response:
-    """The error as a page."""
+async def page_error(_request: Request, exc: Exception) -> Response:
+    """The error as a page (the handler of :class:`PageError`)."""
+    assert isinstance(exc, PageError)  # Starlette types every handler as one of Exception
     return render("error.html", status=exc.status, message=exc.message)

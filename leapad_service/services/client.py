@@ -38,17 +38,15 @@ class ServiceAgent:
     def __init__(self, settings: Settings) -> None:
         self.cfg = cfg = settings.services
         self._connections: dict[str, JsonConnection] = {}
-        self.scene_conn = self._connection(cfg.scene_url)
+        self.scene_conn = self._connection(cfg.scene_url) if cfg.scene_url else None
         self.deciders = [(label, url, self._connection(url)) for label, url in
                          (("decider", cfg.decider_url), ("analytic", cfg.analytic_url)) if url]
         self.scenes = SceneBuilder(settings.perception)
         self.rules = RuleReasoner(settings.analytic.rules, settings.v_max, settings.scoring.stop_sign_zone_m)
         self.episode = uuid.uuid4().hex
 
-    def _connection(self, url: str | None) -> JsonConnection | None:
+    def _connection(self, url: str) -> JsonConnection:
         # one keep-alive connection per service, shared when two roles name the same URL
-        if not url:
-            return None
         if url not in self._connections:
             self._connections[url] = JsonConnection(url, self.cfg.timeout_s, self.cfg.max_body_bytes)
         return self._connections[url]

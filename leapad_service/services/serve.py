@@ -51,8 +51,8 @@ def heuristic_from_env() -> FastAPI:
 def serve(service: str, settings: Settings, host: str, port: int, workers: int) -> None:
     """Serve ``service`` until interrupted; uvloop and httptools are used when installed (uvicorn[standard])."""
     # log_config=None: uvicorn's records go through the package's logging set-up (text or JSON lines)
-    common = {"host": host, "port": port, "log_config": None, "access_log": settings.access_log}
     if workers == 1:
-        uvicorn.run(APPS[service](settings), **common)
+        uvicorn.run(APPS[service](settings), host=host, port=port, log_config=None, access_log=settings.access_log)
     else:
-        uvicorn.run(f"{__name__}:{service}_from_env", factory=True, workers=workers, **common)
+        uvicorn.run(f"{__name__}:{service}_from_env", factory=True, workers=workers, host=host, port=port,
+                    log_config=None, access_log=settings.access_log)

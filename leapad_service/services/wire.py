@@ -36,7 +36,7 @@ class SceneReply(BaseModel):
 
 def scene_reply_json(scene: SceneDescription) -> bytes:
     """A :class:`SceneReply`'s JSON straight from the full scene (no intermediate model)."""
-    return scene.model_dump_json(include=SCENE_REPLY_FIELDS).encode()
+    return scene.model_dump_json(include=set(SCENE_REPLY_FIELDS)).encode()
 
 
 class DecideRequest(BaseModel):
