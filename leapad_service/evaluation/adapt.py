@@ -56,7 +56,7 @@ def adapt_conditions(base: Settings, agent: str, town: str | None, url_b: str, u
     return rows
 
 
-def table5_conditions(base: Settings, agent: str, town: str | None, models: dict[str, str], banks: dict[str, str],
+def table5_conditions(base: Settings, agent: str, town: str | None, models: dict[str, str | None], banks: dict[str, str],
                       shots: int) -> list[Condition]:
     """Table 5: every fine-tuning source with few-shot off, and with memory from every source.
 

@@ -12,14 +12,18 @@ import json
 import re
 import statistics
 import time
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, ClassVar
 
 import numpy as np
 
 from leapad_service.config import Settings
 from leapad_service.evaluation.evaluate import EvalJob, evaluate_many
 from leapad_service.evaluation.summary import over_seeds
+from leapad_service.schemas import CaseSpec, Decision, Observation
+from leapad_service.sim.agent import Agent
 
 
 @dataclass
@@ -75,8 +79,9 @@ def run_conditions(
     pool; returns one row per condition: mean and std over those runs of each run's mean."""
     rows = []
     for cond in conditions:
-        models = cond.models or [cond.settings.heuristic.model]
-        runs, jobs = [], []
+        models: Sequence[str | None] = cond.models or [cond.settings.heuristic.model]
+        runs: list[dict[str, Any]] = []
+        jobs: list[EvalJob] = []
         for k, model in enumerate(models):
             settings = heuristic_settings(cond.settings, model=model) if cond.models else cond.settings
             for seed in seeds:
@@ -90,7 +95,7 @@ def run_conditions(
                         "infractions": s.infractions, "decisions": s.decisions, "fallback_rate": s.fallback_rate,
                         "parse_failure_rate": s.parse_failure_rate, "summary": s})
         spread = over_seeds([r.pop("summary") for r in runs])
-        row = {"condition": cond.label, "seeds": runs, "training_seeds": len(cond.models),
+        row: dict[str, Any] = {"condition": cond.label, "seeds": runs, "training_seeds": len(cond.models),
                "sumo_seeds": len(seeds)}
         for key in ("ds", "rc", "is"):
             row[f"{key}_mean"] = round(spread[f"{key}_mean"], 2)
@@ -139,7 +144,7 @@ def plot_rows(title: str, rows: list[dict], path: Path) -> None:
     ax.set_ylabel("Driving Score")
     ax.set_ylim(0, 105)
     ax.set_title(title)
-    for xi, r in zip(x, rows):
+    for xi, r in enumerate(rows):  # the bars' positions, x
         ax.text(xi, r["ds_mean"] + 2, f"{r['ds_mean']:.1f}", ha="center", fontsize=8)
     fig.tight_layout()
     fig.savefig(path)
@@ -164,7 +169,7 @@ def memory_size_conditions(base: Settings, sizes: list[int], shots: int, agent: 
                       heuristic_settings(base, memory_size=n, shots=shots if n else 0)) for n in sizes]
 
 
-def time_decisions(agents: dict[str, object], observations: list) -> dict[str, dict[str, float]]:
+def time_decisions(agents: Mapping[str, Agent], observations: list[Observation]) -> dict[str, dict[str, float]]:
     """Wall time of each agent's decide() over the same observations, sequentially in this process."""
     out = {}
     for label, agent in agents.items():
@@ -182,18 +187,18 @@ def time_decisions(agents: dict[str, object], observations: list) -> dict[str, d
 class ObservationRecorder:
     """Drives like the Analytic Process and keeps every observation, to replay the same scenes to others."""
 
-    name = "analytic"
-    native_driver = False
-    perceives = True
+    name: ClassVar[str] = "analytic"
+    native_driver: ClassVar[bool] = False
+    perceives: ClassVar[bool] = True
 
-    def __init__(self, inner) -> None:
+    def __init__(self, inner: Agent) -> None:
         self.inner = inner
-        self.observations: list = []
+        self.observations: list[Observation] = []
 
-    def reset(self, case) -> None:
+    def reset(self, case: CaseSpec) -> None:
         self.inner.reset(case)
 
-    def decide(self, observation):
+    def decide(self, observation: Observation) -> Decision:
         self.observations.append(observation)
         return self.inner.decide(observation)
 

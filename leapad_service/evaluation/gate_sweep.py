@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -24,7 +25,7 @@ def sweep(cases: list[str], agent: str, settings: Settings, out: Path, threshold
     jobs = [EvalJob(cases, agent, out / label.replace(" ", "-") / f"seed{s}", cfg, seed=s, resume=True,
                     roots=roots or {}) for label, cfg in conditions for s in seeds]
     done = iter(evaluate_many(jobs, workers=workers, progress=False, desc="gate sweep"))
-    rows = []
+    rows: list[dict[str, Any]] = []
     for label, _ in conditions:
         summaries = [next(done)[1] for _ in seeds]
         ds = np.array([s.ds_mean for s in summaries])

@@ -108,7 +108,13 @@ def sort_rows(rows: list[RunRow], column: str, descending: bool) -> list[RunRow]
     read = COLUMNS[column]
     present = [r for r in rows if read(r) is not None]
     missing = [r for r in rows if read(r) is None]
-    return sorted(present, key=read, reverse=descending) + missing
+
+    def key(row: RunRow) -> float | str:
+        value = read(row)
+        assert value is not None  # only the rows with a value are sorted
+        return value
+
+    return sorted(present, key=key, reverse=descending) + missing
 
 
 def render_row(row: RunRow) -> str:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import builtins
 import hashlib
 from datetime import UTC, datetime
 from enum import StrEnum
@@ -91,7 +92,7 @@ class JobStore:
         with self.db.session() as s:
             return list(s.scalars(stmt.order_by(ReflectionJobRow.created_at.desc()).offset(offset).limit(limit)))
 
-    def unfinished(self) -> list[str]:
+    def unfinished(self) -> builtins.list[str]:  # builtins: the method list above shadows the type here
         """Ids of jobs queued or interrupted while running."""
         with self.db.session() as s:
             return list(s.scalars(select(ReflectionJobRow.id).where(

@@ -157,7 +157,8 @@ class HeuristicAgent:
         sims = self.units @ query
         top = np.argpartition(-sims, k - 1)[:k] if k < len(sims) else np.arange(len(sims))
         top = top[np.argsort(-sims[top], kind="stable")]
-        fixes = np.flatnonzero(self._applies(np.flatnonzero(self.corrected), scene)) if self.corrected.any() else []
+        fixes: np.ndarray | list[int] = (np.flatnonzero(self._applies(np.flatnonzero(self.corrected), scene))
+                                         if self.corrected.any() else [])
         if len(fixes):
             # corrections are few among many look-alikes: the closest one made for such a scene always takes part
             # in the vote, where equally close ordinary memories would otherwise fill the k places

@@ -44,6 +44,7 @@ def load(path: str | Path, device: str = "cpu", bf16: bool = False):
     tokenizer = load_tokenizer(path)
     dtype = torch.bfloat16 if bf16 else torch.float32
     model = AutoModelForCausalLM.from_pretrained(str(path), local_files_only=True, dtype=dtype)
-    model.to(device)
+    # PreTrainedModel.to is decorated with functools.wraps(nn.Module.to): its stub's _Wrapped loses the binding of self
+    model.to(device)  # type: ignore[arg-type]
     model.eval()
     return tokenizer, model

@@ -67,7 +67,7 @@ def save(bank: MemoryBank, key: str, arrays: dict[str, np.ndarray]) -> None:
         return
     folder.mkdir(parents=True, exist_ok=True)
     buf = io.BytesIO()
-    np.savez(buf, **arrays)
+    np.savez(buf, **arrays)  # type: ignore[arg-type]  # numpy's stub matches **kwds against allow_pickle: bool too
     fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-")
     with os.fdopen(fd, "wb") as fh:
         fh.write(buf.getvalue())

@@ -117,7 +117,7 @@ class MemorySet:
         vectors = memory_vectors(bank, samples, resolved)
         vocab = vocab or Vocabulary.build([input_text(s.scene_text, s.caption, mode) for s in samples])
         out = cls.from_samples(samples, vectors, vocab, limit, mode)
-        if len(out):
+        if len(out) and out.reflected is not None:  # from_samples always sets reflected
             memory_cache.save(bank, cache, {
                 "ids": out.ids, "vectors": out.vectors, "decisions": out.decisions, "cases": out.cases,
                 "captions": np.asarray(out.captions), "objects": out.objects, "mask": out.mask, "ego": out.ego,

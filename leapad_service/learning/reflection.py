@@ -104,11 +104,11 @@ def hindsight(event: ReflectionEvent, cfg: RulesSettings, decision_period_s: flo
             continue  # it already braked as much as needed
         room = event.progress_m - f.progress_m
         needed = f.speed * (decision_period_s + cfg.reaction_s) + f.speed**2 / (2.0 * cfg.max_decel)
-        seen = f" Then {describe_other(other)}." if other is not None else ""
+        then = f" Then {describe_other(other)}." if other is not None else ""
         why = ("a gentle slow-down would have kept clear of it" if decision is MetaAction.DC
                else f"braking from here needs about {needed:.1f} m, so stopping was still possible")
         reason = (f"{head}, {room:.1f} m ahead of this frame. I drove {f.speed:.1f} m/s and chose "
-                  f"{f.action.value}.{seen} In hindsight {why}"
+                  f"{f.action.value}.{then} In hindsight {why}"
                   + (": this is where the decision went wrong." if j == 0 else ": braking was overdue.")
                   + f" Scene then: {f.caption}. Correct decision: {decision.value}.")
         out.append(Correction(frame=f, decision=decision, reasoning=reason, key_frame=j == 0))

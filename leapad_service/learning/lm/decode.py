@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass
+from typing import Any
 
 from leapad_service.learning.lm import fastllama
 from leapad_service.learning.lm.lookup import NgramLookup
@@ -70,7 +71,8 @@ class _LeanModel:
     croppable = True
 
     def __init__(self, fast: fastllama.FastLlama) -> None:
-        self.fast, self.cache = fast, None
+        self.fast = fast
+        self.cache: fastllama.KVCache | None = None
 
     @property
     def length(self) -> int:
@@ -117,7 +119,7 @@ class _HFModel:
         import torch
         from transformers import DynamicCache
 
-        kwargs = {self._kw: self.past}
+        kwargs: dict[str, Any] = {self._kw: self.past}
         if last_only and self._keep:
             kwargs[self._keep] = 1
         out = self.model(input_ids=torch.tensor([ids], device=self.device), use_cache=True, **kwargs)
