@@ -27,7 +27,7 @@ from leapad_service.resources import scenarios_dir
 
 if TYPE_CHECKING:  # the CLI imports these lazily, so --help stays fast
     from leapad_service.config import Settings
-    from leapad_service.memory.bank import MemoryBank
+    from leapad_service.memory.bank import MemoryBank, SampleFilter
 
 Town = Annotated[str | None, typer.Option(
     help="the unseen town, whose samples the training-town memory must not hold (default: the town of the "
@@ -78,7 +78,7 @@ def _town_bank(base, memory_cases: list[str], town: str | None, out: Path, worke
     return bank
 
 
-def _merged(path: Path, parts: list[tuple[object, object]]):
+def _merged(path: Path, parts: list[tuple[MemoryBank, SampleFilter]]) -> MemoryBank:
     """A bank at ``path`` holding ``parts`` ((bank, filter) pairs), made once."""
     from leapad_service.cli.memory import open_bank
     from leapad_service.evaluation.adapt import bank_url, copy_samples
@@ -145,7 +145,8 @@ def _reflect_on(bank, agent: str, settings, cases: list[str], out: Path, workers
 
 def adapt_cmd(model: Model = None, memory: Memory = None, out: Out = None, seeds: Seeds = 2, workers: Workers = 2,
               cases: Cases = None, agent: Agent = "heuristic", town: Town = None, shots: Shots = 3,
-              memory_cases: MemoryCases = None, reference: Reference = False, reflection: Reflection = True) -> None:
+              memory_cases: MemoryCases = None, reference: Reference = False, reflection: Reflection = True
+              ) -> list[dict]:
     """Continual learning without retraining on an unseen town: (a) training-town memory, (b) + the Analytic
     Process's memory of the town's other routes, (c) + reflection corrections there; the model never changes.
     Any place works: ``--cases`` are evaluated, ``--memory-cases`` are its other routes."""

@@ -155,6 +155,7 @@ class Demo:
         done = evaluate_many(jobs, workers=self.workers, progress=self.progress, desc="drive")
         for job, (stage, key, sources), (_store, summary) in zip(jobs, pending, done):
             if stage == "bank":
+                assert isinstance(job.on_output, Accumulator)  # the bank stage's job, made above
                 job.on_output.bank.close()
             if summary.failed == 0:
                 self.cache.store(stage, key, sources, {"cases": len(job.cases), "summary": summary.model_dump()})

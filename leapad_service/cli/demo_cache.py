@@ -102,9 +102,9 @@ class StageCache:
 
     def restore(self, stage: str, key: str, targets: dict[str, Path]) -> bool:
         """Copy the entry's items to ``targets`` (name -> path); False if there is no entry."""
-        if not self.has(stage, key):
-            return False
         entry = self._entry(stage, key)
+        if entry is None or not self.has(stage, key):
+            return False
         for name, target in targets.items():
             src = entry / name
             if target.is_dir():
@@ -119,7 +119,7 @@ class StageCache:
     def store(self, stage: str, key: str, sources: dict[str, Path], manifest: dict) -> None:
         """Save ``sources`` (name -> file or folder) as the entry of ``stage`` under ``key``."""
         entry = self._entry(stage, key)
-        if entry is None or self.has(stage, key):
+        if entry is None or self.root is None or self.has(stage, key):
             return
         self.root.mkdir(parents=True, exist_ok=True)
         tmp = Path(tempfile.mkdtemp(dir=self.root, prefix=f".{stage}-"))

@@ -145,13 +145,13 @@ def generalization_cmd(model: Model = None, memory: Memory = None, out: Out = No
                    out / "test_town_accumulation", run_id="generalization", workers=workers)
     test_bank.close()
     sft = _seed_models(base, train_seeds, out)
-    untrained = [out / "untrained_model" / f"seed{k}" for k in range(len(sft))]
+    untrained_paths = [out / "untrained_model" / f"seed{k}" for k in range(len(sft))]
     bank = open_bank(base.memory.url)
-    for k, path in enumerate(untrained):
+    for k, path in enumerate(untrained_paths):
         if not (path / "model.pt").exists():
             untrained_checkpoint(path, bank, TrainConfig(seed=k))
     bank.close()
-    untrained = [str(p) for p in untrained]
+    untrained = [str(p) for p in untrained_paths]
     conditions = []
     for mem_label, mem_url, exclude in (("other towns", base.memory.url, TEST_TOWN), ("test town", test_url, None)):
         for sft_label, models in (("SFT", sft), ("no SFT", untrained)):
@@ -174,6 +174,7 @@ def speed_cmd(model: Model = None, memory: Memory = None, out: Out = None, cases
     from leapad_service.decision.analytic.agent import AnalyticAgent
     from leapad_service.evaluation.experiments import ObservationRecorder, time_decisions
     from leapad_service.learning.heuristic import HeuristicAgent
+    from leapad_service.sim.agent import Agent as SimAgent  # Agent here is the --agent option's type
     from leapad_service.sim.case import load_case
     from leapad_service.sim.episode import run_episode
 
@@ -184,7 +185,7 @@ def speed_cmd(model: Model = None, memory: Memory = None, out: Out = None, cases
     recorder = ObservationRecorder(AnalyticAgent(base))
     for case in _cases(cases)[0][:episodes]:
         run_episode(load_case(case, ego_id=base.ego_id), recorder, base, base.seed)
-    agents = {"heuristic": HeuristicAgent(base), "analytic (rules)": AnalyticAgent(base)}
+    agents: dict[str, SimAgent] = {"heuristic": HeuristicAgent(base), "analytic (rules)": AnalyticAgent(base)}
     if llm:
         agents["analytic (llm)"] = AnalyticAgent(base.model_copy(update={
             "analytic": base.analytic.model_copy(update={"backend": "llm"})}))

@@ -92,7 +92,7 @@ def eval_cmd(
     model: Annotated[str | None, typer.Option(help="heuristic: checkpoint folder from `leapad train`")] = None,
     memory: Annotated[str | None, typer.Option(help=f"heuristic, --reflect: {MEMORY_HELP}")] = None,
     shots: Annotated[int | None, typer.Option(min=0, help="heuristic: memories retrieved per decision")] = None,
-    executor: Annotated[Executor, typer.Option(help="local worker processes, or tasks on a Ray cluster")] = "local",
+    executor: Annotated[Executor, typer.Option(help="local worker processes, or tasks on a Ray cluster")] = Executor.local,
     address: Annotated[str | None, typer.Option(help="ray: the cluster address (default: a local Ray)")] = None,
     reflect: Annotated[bool, typer.Option(help="queue a reflection job for every failure: infractions, blocked "
                                                "endings, timeouts (memory bank: --memory)")] = False,

@@ -1,5 +1,5 @@
-"""Static checks run in the suite: ruff over the code, tests and benchmarks, and mypy --strict over the lower layers
-(both configured in pyproject.toml)."""
+"""Static checks run in the suite: ruff over the code, tests and benchmarks, mypy over the whole package and mypy
+--strict over the lower layers (all configured in pyproject.toml)."""
 
 from __future__ import annotations
 
@@ -28,4 +28,12 @@ STRICT = ["leapad_service/schemas.py", "leapad_service/config.py", "leapad_servi
 
 def test_mypy_strict_passes_on_the_lower_layers(tmp_path):
     out = _run("mypy", "--strict", "--cache-dir", str(tmp_path / "mypy"), *STRICT)
+    assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_mypy_passes_on_the_whole_package():
+    """Plain mypy (pyproject's [tool.mypy]) over every module of the package (issue 30). Its cache is mypy's own
+    default, .mypy_cache at the root, which a `mypy leapad_service` at the command line shares: a cold run takes
+    a minute or two, a warm one seconds."""
+    out = _run("mypy", "--cache-dir", str(ROOT / ".mypy_cache"), "leapad_service")
     assert out.returncode == 0, out.stdout + out.stderr
