@@ -10,6 +10,7 @@ import hashlib
 import json
 from collections.abc import Iterable, Iterator
 from pathlib import Path
+from typing import Any, NoReturn
 
 from pydantic import ValidationError
 
@@ -26,7 +27,7 @@ class ImportFormatError(BankError, ValueError):
     """A JSONL line that is not a usable chat-format sample; the message names the line."""
 
 
-def to_chat_record(sample: MemorySample, system_prompt: str = SYSTEM_PROMPT) -> dict:
+def to_chat_record(sample: MemorySample, system_prompt: str = SYSTEM_PROMPT) -> dict[str, Any]:
     """One sample as a chat-format training record."""
     meta = sample.model_dump(mode="json", include=set(_META_FIELDS))
     return {
@@ -55,7 +56,7 @@ def write_jsonl(samples: Iterable[MemorySample], path: Path) -> int:
     return n
 
 
-def from_chat_record(record: dict, where: str = "") -> MemorySampleIn:
+def from_chat_record(record: object, where: str = "") -> MemorySampleIn:
     """A sample to store from one chat record; :class:`ImportFormatError` when it is not one."""
     if not isinstance(record, dict):
         raise ImportFormatError(f"{where}: a record must be a JSON object")
@@ -85,7 +86,7 @@ def from_chat_record(record: dict, where: str = "") -> MemorySampleIn:
         raise ImportFormatError(f"{where}: {'.'.join(map(str, err['loc'])) or 'record'}: {err['msg']}") from exc
 
 
-def _reject_constant(name: str):
+def _reject_constant(name: str) -> NoReturn:
     raise ValueError(f"{name} is not JSON")
 
 

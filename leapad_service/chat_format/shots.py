@@ -49,7 +49,7 @@ class Shot:
     memory_id: int | None = None
 
 
-def messages(scene_text: str, shots: list[Shot], system_prompt: str = HEURISTIC_SYSTEM_PROMPT) -> list[dict]:
+def messages(scene_text: str, shots: list[Shot], system_prompt: str = HEURISTIC_SYSTEM_PROMPT) -> list[dict[str, str]]:
     """System, then each shot as a user/assistant pair (in the given order), then the current scene."""
     out = [{"role": "system", "content": system_prompt}]
     for shot in shots:

@@ -18,12 +18,14 @@ def test_ruff_finds_nothing():
     assert out.returncode == 0, out.stdout + out.stderr
 
 
-#: the modules held to ``mypy --strict`` (issue 13). sim/, memory/ and agents/ import only from the layers below them
+#: the modules held to ``mypy --strict`` (issues 13 and 30). Each imports only from the layers below it
 #: (import-linter's contracts); mypy follows those imports and reports their errors under --strict too (so
 #: perception_models and resources are held as well), with no per-module setting to silence another package.
-#: The untyped libraries (SUMO's, wordllama) are Any to it: see [tool.mypy] in pyproject.toml.
-STRICT = ["leapad_service/schemas.py", "leapad_service/config.py", "leapad_service/errors.py",
-          "leapad_service/sim", "leapad_service/memory", "leapad_service/agents"]
+#: The untyped libraries (SUMO's, wordllama, diskcache) are Any to it: see [tool.mypy] in pyproject.toml.
+STRICT = ["leapad_service/__init__.py", "leapad_service/schemas.py", "leapad_service/config.py",
+          "leapad_service/errors.py", "leapad_service/logs.py", "leapad_service/metrics_models.py",
+          "leapad_service/sim", "leapad_service/memory", "leapad_service/chat_format", "leapad_service/agents",
+          "leapad_service/perception", "leapad_service/decision"]
 
 
 def test_mypy_strict_passes_on_the_lower_layers(tmp_path):
