@@ -1,0 +1,32 @@
+"""scripts/escalation_breakdown.py: a gated run's escalated frames counted by the checks that failed and by
+System II's answer against System I's proposal."""
+
+import importlib.util
+import json
+
+from repo_paths import ROOT
+
+spec = importlib.util.spec_from_file_location("escalation_breakdown", ROOT / "scripts/escalation_breakdown.py")
+breakdown = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(breakdown)
+
+
+def frame(action, escalation=None, proposal=None):
+    return {"action": action, "escalated": escalation is not None, "escalation": escalation, "proposal": proposal}
+
+
+def test_escalations_are_counted_by_check_and_by_answer(tmp_path):
+    (tmp_path / "run" / "frames").mkdir(parents=True)
+    frames = [frame("AC"), frame("IDLE"), frame("AC"),
+              frame("STOP", "red light B 6.0 m ahead, inside the 9.0 m needed to stop from 6.0 m/s", "AC"),
+              frame("IDLE", "System I's confidence that nothing more cautious than AC is called for, 0.41, is "
+                            "under 0.6", "AC"),
+              frame("AC", "System I's confidence 0.40 is under 0.6; car c1 ahead in my path, gap 3.0 m at 0.0 m/s: "
+                          "inside my stopping distance from 6.0 m/s", "AC")]
+    (tmp_path / "run" / "frames" / "case.jsonl").write_text("\n".join(json.dumps(f) for f in frames) + "\n")
+    lines = breakdown.breakdown([tmp_path / "run"])
+    assert lines[0] == "1 runs, 6 decisions, 3 escalated (50.0%)."
+    assert "| red light | 1 | 16.7% |" in lines and "| confidence | 1 | 16.7% |" in lines
+    assert "| confidence + leader | 1 | 16.7% |" in lines
+    assert "| more cautious | 2 | 33.3% |" in lines and "| the same | 1 | 16.7% |" in lines
+    assert "| less cautious | 0 | 0.0% |" in lines
