@@ -39,7 +39,13 @@ sys.path.insert(0, str(HERE))
 from builder.candidates import candidate_routes  # noqa: E402  (the bundled builder's route sampler and writers)
 from builder.configs import ego_route_xml, sumocfg_xml  # noqa: E402
 from realworld_inputs import (  # noqa: E402
-    additional_copy, demand_window, has_crossings, lane_lengths, pedestrian_demand, pedestrianise, read_scenario,
+    additional_copy,
+    demand_window,
+    has_crossings,
+    lane_lengths,
+    pedestrian_demand,
+    pedestrianise,
+    read_scenario,
     write_gz,
 )
 
@@ -154,7 +160,7 @@ def build_network(spec: dict, cfg: dict, root: Path, jobs: int) -> dict:
         ped_net = out / "net_pedestrians.net.xml.gz"
         shifted = pedestrianise(scenario.net, ped_net)
     ped = plain if ped_net == scenario.net else Network(ped_net)
-    extras = {"plain": [], "ped": []}
+    extras: dict[str, list[str]] = {"plain": [], "ped": []}
     ped_lengths = lane_lengths(ped_net) if shifted else None
     for path in scenario.additional:
         for variant, moved in (("plain", {}), ("ped", shifted)):
@@ -259,15 +265,18 @@ def _select(out: Path, cands: list[dict], cfgs: list[Path], spec: dict, cfg: dic
     """Drive every candidate with SUMO's own driver; keep the first N clean completions of each kind."""
     from leapad_service.config import Settings
     from leapad_service.evaluation.runner import EpisodeTask, run_tasks
+    from leapad_service.schemas import CaseResult
 
     settings = Settings().model_dump()
-    results = {}
+    results: dict[str, CaseResult] = {}
     tasks = [EpisodeTask(case=str(c), agent="sumo", seed=cfg["seed"], settings=settings) for c in cfgs]
     run_tasks(tasks, jobs, lambda o: results.__setitem__(Path(o.result.case).stem, o.result))
-    kept, rows = {}, []
+    kept: dict[str, list[str]] = {}
+    rows = []
     for c in cands:
         r = results.get(c["id"])
-        clean = r is not None and r.status.value == "scored" and r.end_reason.value == "completed" and not r.infractions
+        clean = (r is not None and r.status.value == "scored" and r.end_reason is not None
+                 and r.end_reason.value == "completed" and not r.infractions)
         take = clean and len(kept.setdefault(c["kind"], [])) < spec["cases"][c["kind"]]
         if take:
             kept[c["kind"]].append(c["id"])

@@ -130,7 +130,9 @@ def _time(el: ET.Element, attr: str, default: float) -> float:
 def demand_window(files: list[Path], begin: float, end: float, shifted: dict[str, int]) -> tuple[str, int]:
     """The real demand departing in [begin, end) (flows overlapping it) as one sorted route file; returns the
     file's text and the number of departures it holds."""
-    defs, items, seen = [], [], set()
+    defs: list[str] = []
+    items: list[tuple[float, int, str]] = []
+    seen: set[tuple[str, str | None]] = set()
     for path in files:
         for el in _top_level(path):
             if el.tag in _KEEP_TAGS:
@@ -176,8 +178,9 @@ def _clamp_positions(el: ET.Element, lengths: dict[str, float]) -> None:
         value = el.get(attr)
         if value is not None and float(value) > length - 0.1:
             el.set(attr, f"{max(length - 0.1, 0.0):.2f}")
-    if el.get("startPos") and el.get("endPos") and float(el.get("startPos")) > float(el.get("endPos")) - 1.0:
-        el.set("startPos", f"{max(float(el.get('endPos')) - 1.0, 0.0):.2f}")
+    start, end = el.get("startPos"), el.get("endPos")
+    if start and end and float(start) > float(end) - 1.0:
+        el.set("startPos", f"{max(float(end) - 1.0, 0.0):.2f}")
 
 
 def lane_lengths(net_path: Path) -> dict[str, float]:

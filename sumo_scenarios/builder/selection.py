@@ -56,7 +56,8 @@ def select_routes(town: TownSpec, d: Path, jobs: int) -> dict[str, Any]:
     longs = long_routes(net, rng, *LONG_M, town.n_long * 3)
     cands = [("short", i, e, length) for i, (e, length) in enumerate(shorts)] + \
             [("long", i, e, length) for i, (e, length) in enumerate(longs)]
-    cfgs, meta = [], {}
+    cfgs: list[Path] = []
+    meta: dict[str, dict[str, Any]] = {}
     for kind, i, edges, length in cands:
         cid = f"{kind}{i:03d}"
         depart = round(rng.uniform(*WARMUP), 1)

@@ -1,5 +1,5 @@
-"""Static checks run in the suite: ruff over the code, tests and benchmarks, mypy over the whole package and mypy
---strict over the lower layers (all configured in pyproject.toml)."""
+"""Static checks run in the suite: ruff over the code, the scenario builder, tests and benchmarks, mypy over the
+whole package and the scenario builder, and mypy --strict over the lower layers (all configured in pyproject.toml)."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ def _run(*args: str) -> subprocess.CompletedProcess:
 
 
 def test_ruff_finds_nothing():
-    out = _run("ruff", "check", "--no-cache", "leapad_service", "tests", "benchmarks")
+    out = _run("ruff", "check", "--no-cache", "leapad_service", "sumo_scenarios", "tests", "benchmarks")
     assert out.returncode == 0, out.stdout + out.stderr
 
 
@@ -34,8 +34,9 @@ def test_mypy_strict_passes_on_the_lower_layers(tmp_path):
 
 
 def test_mypy_passes_on_the_whole_package():
-    """Plain mypy (pyproject's [tool.mypy]) over every module of the package (issue 30). Its cache is mypy's own
-    default, .mypy_cache at the root, which a `mypy leapad_service` at the command line shares: a cold run takes
-    a minute or two, a warm one seconds."""
-    out = _run("mypy", "--cache-dir", str(ROOT / ".mypy_cache"), "leapad_service")
+    """Plain mypy (pyproject's [tool.mypy]) over every module of the package and over the scenario builder the
+    wheel ships, sumo_scenarios/ (its scripts import builder/ and realworld_inputs as top-level modules, as mypy
+    reads a folder without __init__.py) (issue 30). Its cache is mypy's own default, .mypy_cache at the root,
+    which `mypy leapad_service` at the command line shares: a cold run takes a minute or two, a warm one seconds."""
+    out = _run("mypy", "--cache-dir", str(ROOT / ".mypy_cache"), "leapad_service", "sumo_scenarios")
     assert out.returncode == 0, out.stdout + out.stderr
