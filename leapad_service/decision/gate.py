@@ -2,8 +2,11 @@
 and its calibrated confidence; a proposal that fails either is decided by System II for that frame.
 
 The check is deliberately cheap and one-sided: it never asks whether slowing down is wise, only whether an
-action that keeps or gains speed (AC, IDLE) leaves the ego unable to respect a constraint it can see. Slowing
-down (DC, STOP) always passes: the gate escalates doubt, it does not drive.
+action that keeps or gains speed (AC, IDLE) leaves the ego unable to respect a constraint it can see (a red
+light, a pedestrian on a crossing, a leader, a road user with the right of way at a junction conflict, a short
+time to collision), and whether System I is sure that nothing more cautious is called for. A STOP always
+passes; a DC fails only where System I itself doubts it should not stop: the gate escalates doubt, it does not
+drive.
 """
 
 from __future__ import annotations
@@ -11,7 +14,20 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from leapad_service.config import GateSettings, RulesSettings
-from leapad_service.schemas import CriticalObject, MetaAction, ObjectCategory, PathRelation, SceneDescription
+from leapad_service.schemas import (
+    Conflict,
+    ConflictKind,
+    CriticalObject,
+    MetaAction,
+    ObjectCategory,
+    PathRelation,
+    RightOfWay,
+    SceneDescription,
+)
+
+#: conflicts at a junction, where SUMO's junction model says who goes first
+_JUNCTION = (ConflictKind.CROSS, ConflictKind.MERGE)
+_MOVING = 0.1  #: [m/s] below this a road user is taken as standing
 
 #: actions that keep or gain speed: the only ones a hard constraint can veto
 _PRESSING = (MetaAction.AC, MetaAction.IDLE, MetaAction.LCL, MetaAction.LCR)
@@ -50,6 +66,17 @@ def _distance_to(obj: CriticalObject) -> float:
     return obj.gap if obj.gap is not None else obj.distance
 
 
+def _overlap_s(c: Conflict, other_speed: float, v: float, ego_length: float, margin: float) -> float | None:
+    """How close in time the ego, holding ``v``, and a road user coming to the same conflict area would use it
+    (0 where their times in it overlap); None when they miss each other by more than ``margin`` [s]."""
+    if v < _MOVING or c.ego_distance <= 0.0 or c.other_time is None or other_speed < _MOVING:
+        return None  # standing, already in it, or the other is not coming
+    ego_in, ego_out = c.ego_distance / v, (c.ego_exit + ego_length) / v
+    other_in, other_out = c.other_time, max(c.other_exit, 0.0) / other_speed
+    gap = max(other_in - ego_out, ego_in - other_out, 0.0)
+    return gap if gap < margin else None
+
+
 def hard_constraint_failures(action: MetaAction, scene: SceneDescription, rules: RulesSettings,
                              gate: GateSettings, v_max: float) -> list[str]:
     """The hard constraints of ``scene`` that ``action`` would break, each as a sentence for the frame."""
@@ -77,6 +104,12 @@ def hard_constraint_failures(action: MetaAction, scene: SceneDescription, rules:
             if room <= need:
                 failures.append(f"{obj.category.value} {obj.id} ahead in my path, gap {obj.gap:.1f} m at "
                                 f"{obj.speed:.1f} m/s: inside my stopping distance from {v:.1f} m/s")
+        elif (c := obj.conflict) is not None and c.kind in _JUNCTION and c.right_of_way is RightOfWay.OTHER:
+            overlap = _overlap_s(c, obj.speed, v, scene.ego_length, rules.yield_margin_s)
+            if overlap is not None:
+                failures.append(f"{obj.category.value} {obj.id} has the right of way where our paths meet "
+                                f"{c.ego_distance:.1f} m ahead and gets there {overlap:.1f} s from me at "
+                                f"{v:.1f} m/s, inside the {rules.yield_margin_s:g} s margin")
         if obj.ttc is not None and obj.ttc < gate.ttc_s and obj.category not in (ObjectCategory.TRAFFIC_LIGHT,
                                                                                   ObjectCategory.STOP_SIGN):
             failures.append(f"time to collision with {obj.category.value} {obj.id} {obj.ttc:.1f} s, under "

@@ -19,6 +19,7 @@ from leapad_service.schemas import (
     Motion,
     ObjectCategory,
     PathRelation,
+    RightOfWay,
     SceneDescription,
 )
 
@@ -89,6 +90,24 @@ def test_low_confidence_escalates_and_no_distribution_checks_constraints_only():
     assert verdict.reasons == ("System I's confidence 0.41 is under 0.6",)
     assert not check(MetaAction.AC, None, scene(), RULES, GATE, 8.3).escalate
     assert not check(MetaAction.AC, 0.41, scene(), RULES, GateSettings(min_confidence=0.4), 8.3).escalate
+
+
+def junction_car(ego_distance, other_time, right_of_way=RightOfWay.OTHER):
+    conflict = Conflict(kind=ConflictKind.CROSS, ego_distance=ego_distance, ego_exit=ego_distance + 8.0,
+                        other_distance=other_time * 13.9, other_exit=other_time * 13.9 + 8.0, ego_time=1.0,
+                        other_time=other_time, right_of_way=right_of_way, ego_link="g", other_link="G")
+    return CriticalObject(id="c2", category=ObjectCategory.CAR, lane=LaneRelation.CROSSING, distance=30.0,
+                          motion=Motion.APPROACHING, speed=13.9, path=PathRelation.CROSSING, conflict=conflict)
+
+
+def test_a_junction_foe_with_the_right_of_way_arriving_with_the_ego_escalates():
+    # at 8 m/s the ego is in the area from 1.9 s to 3.4 s: a car with priority arriving at 2.0 s overlaps
+    verdict = check(IDLE, 0.99, scene(junction_car(15.0, 2.0), speed=8.0, target=8.0), RULES, GATE, 8.3)
+    assert any("car c2 has the right of way where our paths meet 15.0 m ahead" in r for r in verdict.reasons)
+    assert not check(IDLE, 0.99, scene(junction_car(15.0, 6.0), speed=8.0, target=8.0), RULES, GATE, 8.3).escalate
+    ours = junction_car(15.0, 2.0, right_of_way=RightOfWay.EGO)
+    assert not check(IDLE, 0.99, scene(ours, speed=8.0, target=8.0), RULES, GATE, 8.3).escalate
+    assert not check(DC, 0.99, scene(junction_car(15.0, 2.0), speed=8.0, target=8.0), RULES, GATE, 8.3).escalate
 
 
 AC, IDLE, DC, STOP = MetaAction.AC, MetaAction.IDLE, MetaAction.DC, MetaAction.STOP
