@@ -2,7 +2,8 @@
 
 Every tunable lives here and can be set by an environment variable with the ``LEAPAD_`` prefix
 (nested fields use ``__``, e.g. ``LEAPAD_PID__KP=4``). Defaults follow the LeapAD paper
-(appendix A) and the CARLA leaderboard (``shared/reference/carla-scoring.md``).
+(appendix A) and the CARLA leaderboard's driving score (https://leaderboard.carla.org/#evaluation-and-metrics;
+``docs/metrics.md`` says how it is measured here).
 """
 
 from __future__ import annotations

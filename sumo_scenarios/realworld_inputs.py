@@ -7,7 +7,6 @@ builder's config file.
 from __future__ import annotations
 
 import gzip
-import io
 import re
 import subprocess
 import sys
@@ -214,9 +213,3 @@ def pedestrian_demand(net_path: Path, near: tuple[float, float], radius: float, 
         return re.sub(r"<!--.*?-->\s*", "", out.read_text(), flags=re.S)
 
 
-def xml_text(root: ET.Element) -> str:
-    """An element tree as an indented XML document."""
-    ET.indent(root, space="  ")
-    buf = io.StringIO()
-    ET.ElementTree(root).write(buf, encoding="unicode", xml_declaration=True)
-    return buf.getvalue() + "\n"

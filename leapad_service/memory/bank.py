@@ -97,10 +97,6 @@ class MemoryBank:
         """The database's write counter."""
         return self.db.revision()
 
-    def rebuild_index(self) -> None:
-        """Build the index again from the database (the truth) and save it."""
-        self.cache.rebuild()
-
     def refresh(self, force: bool = False) -> None:
         """Pick up other processes' writes (at most every ``refresh_s`` unless forced)."""
         self.cache.maybe_sync(force)
