@@ -8,6 +8,7 @@ its own memory bank. Pure numpy: the same code serves training and the 2 Hz deci
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -54,7 +55,7 @@ EGO_DIM = 5 + len(MANOEUVRES) + len(LINK_STATES) + 2
 _TOKEN = re.compile(r"[a-z]+|\d+")
 
 
-def _one_hot(values: list, value) -> list[float]:
+def _one_hot(values: Sequence[object], value: object) -> list[float]:
     return [1.0 if v == value else 0.0 for v in values]
 
 

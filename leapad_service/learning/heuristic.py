@@ -18,7 +18,7 @@ from leapad_service.learning.retrieval import EmbeddingCache, resolve_key, scene
 from leapad_service.learning.train import CheckpointError, load_checkpoint
 from leapad_service.memory.bank import MemoryBank, SampleFilter
 from leapad_service.perception.scene import SceneBuilder
-from leapad_service.schemas import CaseSpec, CriticalObject, Decision, Observation, SceneDescription
+from leapad_service.schemas import CaseSpec, CriticalObject, Decision, MetaAction, Observation, SceneDescription
 
 
 def key_object(scene: SceneDescription) -> CriticalObject | None:
@@ -193,7 +193,8 @@ class HeuristicAgent:
             attention += att
         return probs / len(self.members), attention / len(self.members)
 
-    def _explain(self, scene: SceneDescription, hits, attention: np.ndarray, probs: np.ndarray, action,
+    def _explain(self, scene: SceneDescription, hits: list[tuple[int, float]], attention: np.ndarray,
+                 probs: np.ndarray, action: MetaAction,
                  shares: dict[int, float]) -> str:
         lines = []
         obj = key_object(scene)

@@ -7,6 +7,7 @@ Qwen1.5-1.8B-Chat, a LoRA fine-tune merged back into it, or the small model the 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 #: used when a tokenizer has no chat template of its own
 FALLBACK_TEMPLATE = (
@@ -24,7 +25,7 @@ def pick_device(device: str = "auto") -> str:
     return "cuda" if torch.cuda.is_available() else "cpu"
 
 
-def load_tokenizer(path: str | Path):
+def load_tokenizer(path: str | Path) -> Any:
     """The tokenizer of a local folder, with a chat template and a padding token."""
     from transformers import AutoTokenizer
 
@@ -36,7 +37,7 @@ def load_tokenizer(path: str | Path):
     return tokenizer
 
 
-def load(path: str | Path, device: str = "cpu", bf16: bool = False):
+def load(path: str | Path, device: str = "cpu", bf16: bool = False) -> tuple[Any, Any]:
     """(tokenizer, model) from a local folder; the model in eval mode on ``device`` (bf16 if asked)."""
     import torch
     from transformers import AutoModelForCausalLM

@@ -90,7 +90,7 @@ def gentle_enough(obj: CriticalObject, speed: float, cfg: RulesSettings) -> bool
         return True  # a gentle deceleration alone keeps the ego short of the area: any later arrival is possible
     # the latest arrival a gentle deceleration gives: decelerating all the way to the area
     t_arrive = (speed - (speed * speed - 2.0 * GENTLE_DECEL * c.ego_distance) ** 0.5) / GENTLE_DECEL
-    return t_arrive >= clear
+    return bool(t_arrive >= clear)
 
 
 def describe_other(obj: CriticalObject) -> str:

@@ -13,7 +13,8 @@ from leapad_service.learning.model import HeuristicNet
 
 
 def _relu(x: np.ndarray) -> np.ndarray:
-    return np.maximum(x, 0.0)
+    out: np.ndarray = np.maximum(x, 0.0)
+    return out
 
 
 class NumpyHeuristic:
@@ -25,7 +26,8 @@ class NumpyHeuristic:
         self.hidden = model.hidden
 
     def _lin(self, name: str, x: np.ndarray) -> np.ndarray:
-        return x @ self.p[f"{name}.weight"].T + self.p[f"{name}.bias"]
+        out: np.ndarray = x @ self.p[f"{name}.weight"].T + self.p[f"{name}.bias"]
+        return out
 
     def encode(self, objects: np.ndarray, mask: np.ndarray, ego: np.ndarray, tokens: np.ndarray) -> np.ndarray:
         """Scenes (B x ...) -> B x hidden, as SceneEncoder.forward."""

@@ -13,6 +13,7 @@ own prior was wrong.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -64,7 +65,7 @@ def mix(p_model: np.ndarray, decisions: np.ndarray, sims: np.ndarray, corrected:
 
 
 def calibrate(p_model: np.ndarray, decisions: np.ndarray, sims: np.ndarray, labels: np.ndarray,
-              correction_weight: float = MixConfig.correction_weight) -> tuple[MixConfig, dict]:
+              correction_weight: float = MixConfig.correction_weight) -> tuple[MixConfig, dict[str, Any]]:
     """The threshold and weight that decide the validation rows best (ties: the smaller weight, the stricter
     threshold), with the accuracies. ``decisions`` and ``sims`` are B x k: each row's nearest memories."""
     none = np.zeros(decisions.shape[1], dtype=bool)

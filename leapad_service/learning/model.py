@@ -30,7 +30,8 @@ class SceneEncoder(nn.Module):
         # an absent object must never win the max: push it far below any real activation
         pooled = (per_object - (1.0 - mask.unsqueeze(-1)) * 1e4).max(dim=1).values
         pooled = torch.where(mask.sum(dim=1, keepdim=True) > 0, pooled, torch.zeros_like(pooled))
-        return self.mix(torch.cat([pooled, self.ego(ego), self.words(tokens)], dim=-1))
+        mixed: torch.Tensor = self.mix(torch.cat([pooled, self.ego(ego), self.words(tokens)], dim=-1))
+        return mixed
 
 
 class HeuristicNet(nn.Module):
@@ -47,7 +48,8 @@ class HeuristicNet(nn.Module):
 
     def encode(self, scene: dict[str, torch.Tensor]) -> torch.Tensor:
         """Scenes -> vectors; a memory's encoding depends on nothing else, so it can be computed once."""
-        return self.encoder(scene["objects"], scene["mask"], scene["ego"], scene["tokens"])
+        encoded: torch.Tensor = self.encoder(scene["objects"], scene["mask"], scene["ego"], scene["tokens"])
+        return encoded
 
     def forward(
         self, scene: dict[str, torch.Tensor], memories: dict[str, torch.Tensor]

@@ -6,6 +6,7 @@ reflection. The loop's 10-frame history and the reflection event it produces liv
 from __future__ import annotations
 
 import re
+from typing import Any
 
 from pydantic import BaseModel
 
@@ -115,7 +116,7 @@ def hindsight(event: ReflectionEvent, cfg: RulesSettings, decision_period_s: flo
     return out
 
 
-def _event_record(event: ReflectionEvent) -> dict:
+def _event_record(event: ReflectionEvent) -> dict[str, Any]:
     if event.infraction is not None:
         return event.infraction.model_dump(mode="json")
     return {"ending": event.ending.value if event.ending else None, "time": event.time, "waited_s": event.waited_s}
@@ -195,7 +196,7 @@ def parse_reflection(text: str, event: ReflectionEvent) -> Correction:
     return Correction(frame=frame, decision=action, reasoning=reasoning, key_frame=True)
 
 
-def llm_reflect(event: ReflectionEvent, llm) -> list[Correction]:
+def llm_reflect(event: ReflectionEvent, llm: Any) -> list[Correction]:
     """Reflection by the Analytic Process's LLM with the paper's reflection prompt (one repair request)."""
     messages = [{"role": "system", "content": SYSTEM_PROMPT + REFLECTION_PROMPT},
                 {"role": "user", "content": reflection_message(event)}]

@@ -8,12 +8,16 @@ caption for a general text encoder (WordLlama, an embeddings endpoint) and uses 
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
 from leapad_service.memory.index import VectorIndex
 from leapad_service.schemas import MemorySample, SceneDescription
+
+if TYPE_CHECKING:  # a bank is passed in; this module never opens one
+    from leapad_service.memory.bank import MemoryBank
+    from leapad_service.memory.encoders import TextEncoder
 
 #: distinct texts whose embeddings an agent keeps (a long run repeats few captions; a bound keeps memory flat)
 EMBEDDING_CACHE_LIMIT = 50_000
@@ -38,10 +42,11 @@ def scene_key(scene: SceneDescription, key: Literal["caption", "scene"]) -> str:
     return scene.text if key == "scene" else scene.caption
 
 
-def memory_vectors(bank, samples: list[MemorySample], key: Literal["caption", "scene"]) -> np.ndarray:
+def memory_vectors(bank: MemoryBank, samples: list[MemorySample], key: Literal["caption", "scene"]) -> np.ndarray:
     """Embeddings of ``samples`` under ``key``: the stored caption vectors, or D embedded by the bank's encoder."""
     if key == "caption":
-        return bank.vectors([s.id for s in samples])
+        vectors: np.ndarray = bank.vectors([s.id for s in samples])
+        return vectors
     texts = [s.scene_text for s in samples]
     parts = [bank.encoder.encode(texts[i:i + 4096]) for i in range(0, len(texts), 4096)]
     return np.concatenate(parts) if parts else np.zeros((0, bank.encoder.dim), dtype=np.float32)
@@ -68,7 +73,7 @@ class EmbeddingCache:
     """The encoder's vector of a text, computed once per distinct text (cleared when it grows past
     :data:`EMBEDDING_CACHE_LIMIT`)."""
 
-    def __init__(self, encoder) -> None:
+    def __init__(self, encoder: TextEncoder) -> None:
         self.encoder = encoder
         self._vectors: dict[str, np.ndarray] = {}
 

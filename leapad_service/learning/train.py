@@ -12,9 +12,10 @@ from __future__ import annotations
 import json
 import time
 import zlib
+from collections.abc import Callable
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 import torch
@@ -29,6 +30,9 @@ from leapad_service.learning.memory_mix import MixConfig, calibrate, unit_rows
 from leapad_service.learning.memory_set import MemorySet
 from leapad_service.learning.model import HeuristicNet
 from leapad_service.memory.bank import MemoryBank, SampleFilter
+
+#: each row's nearest memories, (row of the memory set, cosine), by row of the data
+Neighbours = list[list[tuple[int, float]]]
 
 CHECKPOINT_VERSION = 2  #: 2: object features carry the path relation, the conflict times and the stopping deceleration
 
@@ -66,7 +70,7 @@ def _split(cases: np.ndarray, fraction: float, reflected: np.ndarray | None = No
     return val & ~reflected if reflected is not None else val
 
 
-def _logits(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
+def _logits(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: Neighbours,
             shots: int) -> np.ndarray:
     """The model's logits on ``data``'s ``rows`` with their neighbours, which are rows of ``memory``."""
     model.eval()
@@ -75,10 +79,11 @@ def _logits(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.nd
                           "tokens": data.tokens[rows]})
         mem = _tensors(memory.memory_arrays([neigh[i][:shots] for i in rows], shots))
         logits, _ = model(scene, mem)
-    return logits.numpy()
+    out: np.ndarray = logits.numpy()
+    return out
 
 
-def _accuracy(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
+def _accuracy(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: Neighbours,
               shots: int) -> float:
     """Decision accuracy on ``data``'s ``rows`` with their neighbours, which are rows of ``memory``."""
     if not len(rows):
@@ -98,8 +103,8 @@ def encodings(model: HeuristicNet, data: MemorySet, batch: int = 2048) -> np.nda
     return unit_rows(np.concatenate(parts)) if parts else np.zeros((0, model.hidden), dtype=np.float32)
 
 
-def _memory_mix(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
-                shots: int, temperature: float) -> dict:
+def _memory_mix(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: Neighbours,
+                shots: int, temperature: float) -> dict[str, Any]:
     """The memory mix calibrated on the validation rows: their nearest training memories by the model's own
     encodings (never of their own case), mixed with the model's calibrated distribution at ``shots``."""
     k = max(shots, 1)
@@ -114,8 +119,8 @@ def _memory_mix(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: n
     return report
 
 
-def _calibration(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: list,
-                 shots: int) -> dict:
+def _calibration(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: np.ndarray, neigh: Neighbours,
+                 shots: int) -> dict[str, Any]:
     """The softmax temperature fitted on the validation rows at the deployed number of shots, with the expected
     calibration error before and after."""
     if not len(rows):
@@ -127,7 +132,8 @@ def _calibration(model: HeuristicNet, data: MemorySet, memory: MemorySet, rows: 
             "ece_after": round(expected_calibration_error(logits, labels, t), 4)}
 
 
-def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress=None) -> dict:
+def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress: Callable[[int, int, float], object] | None = None
+          ) -> dict[str, Any]:
     """Train on ``bank`` and write the checkpoint folder ``out``; returns the metrics."""
     t0 = time.perf_counter()
     torch.manual_seed(cfg.seed)
@@ -196,7 +202,7 @@ def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress=None) -> dict:
     return metrics
 
 
-def save_checkpoint(out: Path, model: HeuristicNet, vocab: Vocabulary, cfg: TrainConfig, metrics: dict,
+def save_checkpoint(out: Path, model: HeuristicNet, vocab: Vocabulary, cfg: TrainConfig, metrics: dict[str, Any],
                     bank: MemoryBank) -> None:
     """Write ``out/model.pt`` and ``out/checkpoint.json``."""
     out.mkdir(parents=True, exist_ok=True)
@@ -214,7 +220,7 @@ class CheckpointError(ModelError, ValueError):
     """A checkpoint folder that cannot be loaded; the message says why."""
 
 
-def load_checkpoint(path: Path) -> tuple[HeuristicNet, Vocabulary, dict]:
+def load_checkpoint(path: Path) -> tuple[HeuristicNet, Vocabulary, dict[str, Any]]:
     """Model (in eval mode), vocabulary and metadata of a checkpoint folder."""
     meta_path, weights = path / "checkpoint.json", path / "model.pt"
     if not meta_path.is_file() or not weights.is_file():

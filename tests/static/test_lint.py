@@ -21,11 +21,12 @@ def test_ruff_finds_nothing():
 #: the modules held to ``mypy --strict`` (issues 13 and 30). Each imports only from the layers below it
 #: (import-linter's contracts); mypy follows those imports and reports their errors under --strict too (so
 #: perception_models and resources are held as well), with no per-module setting to silence another package.
-#: The untyped libraries (SUMO's, wordllama, diskcache) are Any to it: see [tool.mypy] in pyproject.toml.
+#: The untyped libraries (SUMO's, wordllama, diskcache) are Any to it, and a Hugging Face model or tokenizer is Any
+#: where learning/ passes one: see [tool.mypy] in pyproject.toml.
 STRICT = ["leapad_service/__init__.py", "leapad_service/schemas.py", "leapad_service/config.py",
           "leapad_service/errors.py", "leapad_service/logs.py", "leapad_service/metrics_models.py",
           "leapad_service/sim", "leapad_service/memory", "leapad_service/chat_format", "leapad_service/agents",
-          "leapad_service/perception", "leapad_service/decision"]
+          "leapad_service/perception", "leapad_service/decision", "leapad_service/learning"]
 
 
 def test_mypy_strict_passes_on_the_lower_layers(tmp_path):

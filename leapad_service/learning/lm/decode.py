@@ -30,7 +30,7 @@ DRAFT_TOKENS = 8
 RECENT_REPLIES = 2
 
 
-def action_tokens(tokenizer) -> dict[int, list[int]] | None:
+def action_tokens(tokenizer: Any) -> dict[int, list[int]] | None:
     """The meta-actions' token sequences keyed by their first token; None where two share a first token (the
     slot is then decoded unconstrained)."""
     seqs = [tokenizer(a, add_special_tokens=False)["input_ids"] for a in sorted(_ACTIONS)]
@@ -38,7 +38,7 @@ def action_tokens(tokenizer) -> dict[int, list[int]] | None:
     return firsts if len(firsts) == len(_ACTIONS) else None
 
 
-def action_names(tokenizer, actions: dict[int, list[int]]) -> dict[int, str]:
+def action_names(tokenizer: Any, actions: dict[int, list[int]]) -> dict[int, str]:
     """Each meta-action's first token -> the action's name."""
     by_seq = {tuple(tokenizer(a, add_special_tokens=False)["input_ids"]): a for a in _ACTIONS}
     return {first: by_seq[tuple(seq)] for first, seq in actions.items()}
@@ -82,7 +82,7 @@ class _LeanModel:
         if self.cache is not None:
             self.cache.crop(n)
 
-    def feed(self, ids: list[int], last_only: bool = False):
+    def feed(self, ids: list[int], last_only: bool = False) -> Any:
         rows, self.cache = self.fast.forward(ids, self.cache, every=not last_only)
         return rows.unsqueeze(0) if last_only else rows
 
@@ -92,10 +92,11 @@ class _HFModel:
     reproduce). A cache it cannot cut back (sliding windows, recurrent layers) is dropped instead: the prompt is
     then fed whole and no draft is checked."""
 
-    def __init__(self, model) -> None:
+    def __init__(self, model: Any) -> None:
         import inspect
 
-        self.model, self.past = model, None
+        self.model = model
+        self.past: Any = None  # a transformers Cache once fed
         self.device = next(model.parameters()).device
         self.croppable = True
         params = inspect.signature(model.forward).parameters
@@ -115,7 +116,7 @@ class _HFModel:
             return
         self.past.crop(n - self.length)  # a negative count removes that many (transformers 4 and 5 alike)
 
-    def feed(self, ids: list[int], last_only: bool = False):
+    def feed(self, ids: list[int], last_only: bool = False) -> Any:
         import torch
         from transformers import DynamicCache
 
@@ -136,7 +137,7 @@ class _HFModel:
 class GreedyDecoder:
     """Greedy decoding over a causal LM: the lean Llama-family forward on the CPU, the model's own elsewhere."""
 
-    def __init__(self, model, tokenizer, max_new_tokens: int, draft_tokens: int = DRAFT_TOKENS,
+    def __init__(self, model: Any, tokenizer: Any, max_new_tokens: int, draft_tokens: int = DRAFT_TOKENS,
                  lean: bool = True) -> None:
         self.tokenizer = tokenizer
         self.max_new_tokens = max_new_tokens
@@ -171,7 +172,7 @@ class GreedyDecoder:
             self._decoded = (len(new), text)
         return self._decoded[1]
 
-    def _step_done(self, new: list[int], logits) -> str | None:
+    def _step_done(self, new: list[int], logits: Any) -> str | None:
         """Append the next token(s) chosen from ``logits``; the reason to stop, if any."""
         if self._actions is not None and _SLOT.search(self._text(new)):
             scores = {t: float(logits[t]) for t in self._actions}

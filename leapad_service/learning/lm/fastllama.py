@@ -10,13 +10,15 @@ that grows, so keeping the longest prompt prefix shared with the previous decisi
 
 from __future__ import annotations
 
+from typing import Any
+
 import torch
 import torch.nn.functional as F
 
 SUPPORTED = {"llama", "qwen2", "mistral"}
 
 
-def supports(model) -> bool:
+def supports(model: Any) -> bool:
     """True for a model this forward reproduces (plain rotary positions, no sliding window in reach)."""
     cfg = model.config
     scaling = getattr(cfg, "rope_scaling", None) or {}
@@ -28,7 +30,7 @@ def supports(model) -> bool:
         and getattr(cfg, "hidden_act", "silu") == "silu"
 
 
-def _theta(cfg) -> float:
+def _theta(cfg: Any) -> float:
     params = getattr(cfg, "rope_parameters", None) or {}
     return float(params.get("rope_theta", getattr(cfg, "rope_theta", 10000.0)))
 
@@ -64,7 +66,7 @@ class KVCache:
 class FastLlama:
     """Inference-only copy of a Llama-family causal LM's weights, with the forward pass written out."""
 
-    def __init__(self, model) -> None:
+    def __init__(self, model: Any) -> None:
         cfg = model.config
         base = model.model
         self.n_heads = cfg.num_attention_heads
@@ -155,5 +157,5 @@ class FastLlama:
         return F.linear(self._rms(x[-1:], self.norm), self.lm_head)[0], cache
 
 
-def _bias(linear) -> torch.Tensor | None:
+def _bias(linear: Any) -> torch.Tensor | None:
     return None if linear.bias is None else linear.bias.detach()

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from leapad_service.chat_format.prompt import ReplyFormatError, parse_reply, prompt_id
 from leapad_service.chat_format.shots import HEURISTIC_SYSTEM_PROMPT, Shot
@@ -17,7 +18,7 @@ META_FILE = "leapad_lm.json"
 DEFAULT_NEW_TOKENS = 96
 
 
-def context_length(model, tokenizer) -> int:
+def context_length(model: Any, tokenizer: Any) -> int:
     """The model's context in tokens (its position limit, else the tokenizer's)."""
     cfg = model.config
     for name in ("max_position_embeddings", "n_positions", "max_sequence_length", "seq_length"):
@@ -78,7 +79,7 @@ class LMRunner:
         system_prompt = self.system_prompt
         counted: list[list[int]] = []
 
-        def count(msgs: list[dict]) -> int:
+        def count(msgs: list[dict[str, str]]) -> int:
             # fit_shots counts the prompt it returns last: its ids are the decoder's input (a 3-shot prompt
             # takes milliseconds to render and tokenize)
             counted[:] = [prompt_ids(self.tokenizer, msgs)]

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 from pydantic import BaseModel, Field
 
@@ -43,7 +44,7 @@ def bank_texts(bank: MemoryBank, filt: SampleFilter = SampleFilter()) -> list[st
     return texts
 
 
-def train_tokenizer(texts: list[str], vocab_size: int):
+def train_tokenizer(texts: list[str], vocab_size: int) -> Any:
     """A byte-level BPE on ``texts``; frequent numbers become single tokens, which keeps replies short."""
     from tokenizers import Tokenizer, decoders, models, pre_tokenizers, trainers
     from transformers import PreTrainedTokenizerFast
@@ -61,7 +62,7 @@ def train_tokenizer(texts: list[str], vocab_size: int):
 
 
 def build_scratch_model(bank: MemoryBank, out: Path, cfg: ScratchConfig = ScratchConfig(),
-                        filt: SampleFilter = SampleFilter()) -> dict:
+                        filt: SampleFilter = SampleFilter()) -> dict[str, Any]:
     """Write a tokenizer trained on ``bank`` and a randomly initialised small Llama to ``out``."""
     import torch
     from transformers import LlamaConfig, LlamaForCausalLM

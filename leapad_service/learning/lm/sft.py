@@ -15,9 +15,10 @@ import logging
 import math
 import random
 import time
+from collections.abc import Callable
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, Field
@@ -74,8 +75,9 @@ def system_prompt_for(base: Path, choice: str) -> str:
     return COMPACT_SYSTEM_PROMPT if choice == "compact" else HEURISTIC_SYSTEM_PROMPT
 
 
-def _examples(tokenizer, index: ShotIndex, memory: ShotIndex, rows: np.ndarray, shots: int, budget: int,
-              rng: random.Random, neigh: dict, system: str) -> tuple[list[tuple[list[int], list[int]]], int]:
+def _examples(tokenizer: Any, index: ShotIndex, memory: ShotIndex, rows: np.ndarray, shots: int, budget: int,
+              rng: random.Random, neigh: dict[int, list[tuple[int, float]]], system: str
+              ) -> tuple[list[tuple[list[int], list[int]]], int]:
     """The epoch's examples, and how many samples were left out because their scene alone overflows the
     context (the model can never answer those; at inference they are fallbacks, counted in the summary)."""
     count = chat_counter(tokenizer)
@@ -96,7 +98,7 @@ def _examples(tokenizer, index: ShotIndex, memory: ShotIndex, rows: np.ndarray, 
     return out, too_long
 
 
-def _batches(examples: list, batch_size: int, rng: random.Random) -> list[list[int]]:
+def _batches(examples: list[tuple[list[int], list[int]]], batch_size: int, rng: random.Random) -> list[list[int]]:
     """Shuffled batches of similar lengths (less padding), in shuffled order."""
     order = list(range(len(examples)))
     rng.shuffle(order)
@@ -109,7 +111,7 @@ def _batches(examples: list, batch_size: int, rng: random.Random) -> list[list[i
     return batches
 
 
-def _prepare_model(model, cfg: LMTrainConfig, device: str):
+def _prepare_model(model: Any, cfg: LMTrainConfig, device: str) -> tuple[Any, bool, bool]:
     use_lora = cfg.lora == "on" or (cfg.lora == "auto" and device == "cuda")
     ckpt = cfg.gradient_checkpointing == "on" or (cfg.gradient_checkpointing == "auto" and device == "cuda")
     if ckpt:
@@ -125,7 +127,8 @@ def _prepare_model(model, cfg: LMTrainConfig, device: str):
     return model, use_lora, ckpt
 
 
-def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig, progress=None) -> dict:
+def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig,
+             progress: Callable[[int, int, int, float], object] | None = None) -> dict[str, Any]:
     """Fine-tune the causal LM at ``base`` on ``bank`` and write a complete model folder to ``out``."""
     import torch
     from transformers import get_cosine_schedule_with_warmup
@@ -236,7 +239,7 @@ def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig, progre
     return meta
 
 
-def validate(runner: LMRunner, index: ShotIndex, memory: ShotIndex, rows: np.ndarray, shots: int) -> dict:
+def validate(runner: LMRunner, index: ShotIndex, memory: ShotIndex, rows: np.ndarray, shots: int) -> dict[str, Any]:
     """Decision accuracy and parse-failure rate on held-out samples, with 0 and with ``shots`` shots."""
     out = {}
     for k in sorted({0, shots}):
