@@ -11,6 +11,7 @@ gather memory.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 from leapad_service.config import Settings
 from leapad_service.evaluation.experiments import Condition, heuristic_settings
@@ -35,7 +36,7 @@ def copy_samples(source: MemoryBank, target: MemoryBank, filt: SampleFilter = Sa
     return n
 
 
-def with_memory(settings: Settings, url: str, **heuristic) -> Settings:
+def with_memory(settings: Settings, url: str, **heuristic: Any) -> Settings:
     """``settings`` retrieving from the bank at ``url`` with some heuristic settings changed."""
     s = heuristic_settings(settings, **heuristic)
     return s.model_copy(update={"memory": s.memory.model_copy(update={"url": url})})

@@ -15,7 +15,7 @@ import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
@@ -24,6 +24,10 @@ from leapad_service.evaluation.evaluate import EvalJob, evaluate_many
 from leapad_service.evaluation.summary import over_seeds
 from leapad_service.schemas import CaseSpec, Decision, Observation
 from leapad_service.sim.agent import Agent
+
+if TYPE_CHECKING:  # imported where they are used, so that importing this module stays light
+    from leapad_service.learning.train import TrainConfig
+    from leapad_service.memory.bank import MemoryBank
 
 
 @dataclass
@@ -41,7 +45,7 @@ def _slug(label: str) -> str:
     return re.sub(r"[^a-z0-9]+", "-", label.lower()).strip("-")
 
 
-def train_models(bank, out: Path, seeds: list[int], cfg=None) -> list[str]:
+def train_models(bank: MemoryBank, out: Path, seeds: list[int], cfg: TrainConfig | None = None) -> list[str]:
     """One checkpoint per training seed under ``out/seed<k>``, trained on ``bank`` unless a checkpoint for this
     seed and this bank (same URL, revision and sample count) is there already."""
     from leapad_service.learning.train import TrainConfig, train
@@ -55,7 +59,7 @@ def train_models(bank, out: Path, seeds: list[int], cfg=None) -> list[str]:
     return paths
 
 
-def _trained_on(path: Path, bank) -> bool:
+def _trained_on(path: Path, bank: MemoryBank) -> bool:
     try:
         meta = json.loads((path / "checkpoint.json").read_text())
     except (OSError, ValueError):
@@ -74,7 +78,7 @@ def with_models(conditions: list[Condition], models: list[str]) -> list[Conditio
 def run_conditions(
     name: str, conditions: list[Condition], cases: list[str], seeds: list[int], out: Path, workers: int,
     progress: bool = True, roots: dict[str, str] | None = None,
-) -> list[dict]:
+) -> list[dict[str, Any]]:
     """Evaluate every condition for every (training-seed model, SUMO seed) pair, all runs of a condition on one
     pool; returns one row per condition: mean and std over those runs of each run's mean."""
     rows = []
@@ -110,7 +114,7 @@ def _n(count: int, noun: str) -> str:
     return f"{count} {noun}{'' if count == 1 else 's'}"
 
 
-def write_report(name: str, rows: list[dict], out: Path, reference: dict[str, float] | None = None) -> None:
+def write_report(name: str, rows: list[dict[str, Any]], out: Path, reference: dict[str, float] | None = None) -> None:
     """table.md, summary.json and a bar plot of DS with its std over the runs."""
     out.mkdir(parents=True, exist_ok=True)
     lines = [f"# Experiment: {name}", "", "| condition | DS | RC | IS | runs | fallbacks |",
@@ -130,7 +134,7 @@ def write_report(name: str, rows: list[dict], out: Path, reference: dict[str, fl
     plot_rows(name, rows, out / "plot.png")
 
 
-def plot_rows(title: str, rows: list[dict], path: Path) -> None:
+def plot_rows(title: str, rows: list[dict[str, Any]], path: Path) -> None:
     """Bar chart of mean DS per condition with the std over seeds."""
     import matplotlib
 
@@ -151,7 +155,7 @@ def plot_rows(title: str, rows: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
-def heuristic_settings(base: Settings, **heuristic) -> Settings:
+def heuristic_settings(base: Settings, **heuristic: Any) -> Settings:
     """``base`` with some heuristic settings changed."""
     data = base.model_dump()
     data["heuristic"].update(heuristic)
@@ -206,7 +210,7 @@ class ObservationRecorder:
         self.inner.close()
 
 
-def copy_sample_subset(source, target, size: int) -> int:
+def copy_sample_subset(source: MemoryBank, target: MemoryBank, size: int) -> int:
     """Put ``size`` evenly spaced samples of ``source`` (a MemoryBank) into ``target``; returns how many."""
     from leapad_service.learning.memory_set import canonical_order, evenly_spaced
     from leapad_service.schemas import MemorySampleIn

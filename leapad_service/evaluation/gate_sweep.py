@@ -14,7 +14,7 @@ from leapad_service.evaluation.evaluate import EvalJob, evaluate_many
 
 
 def sweep(cases: list[str], agent: str, settings: Settings, out: Path, thresholds: list[float], seeds: list[int],
-          workers: int = 2, roots: dict[str, str] | None = None) -> list[dict]:
+          workers: int = 2, roots: dict[str, str] | None = None) -> list[dict[str, Any]]:
     """One row per condition (``no gate``, then each threshold): DS mean ± std over the seeds, escalation rate,
     infractions; writes ``table.md`` and ``summary.json`` into ``out``."""
     conditions: list[tuple[str, Settings]] = [("no gate", with_overrides(settings, gate=False))]

@@ -14,6 +14,7 @@ import hashlib
 import logging
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from pydantic import ValidationError
 
@@ -64,7 +65,7 @@ class EpisodeLabels:
     disagreements: int  #: of those, the frames where the teacher decided otherwise than the driver
 
 
-def relabel_episode(frames: list[dict], result: CaseResult, teacher: AnalyticAgent, *, town: str,
+def relabel_episode(frames: list[dict[str, Any]], result: CaseResult, teacher: AnalyticAgent, *, town: str,
                     run_id: str) -> EpisodeLabels:
     """The teacher's decision on every described scene of one episode, as memory samples (a frame whose caption
     and teacher decision repeat the previous stored one is skipped). A frame that is not a frame (a field

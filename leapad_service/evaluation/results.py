@@ -13,6 +13,7 @@ import json
 import os
 import tempfile
 from pathlib import Path
+from typing import Any
 
 from pydantic import BaseModel, Field
 
@@ -28,7 +29,7 @@ class RunHeader(BaseModel):
 
     agent: str
     seed: int
-    settings: dict = Field(default_factory=dict)
+    settings: dict[Any, Any] = Field(default_factory=dict)
 
 
 class ResumeMismatchError(RunError, ValueError):
@@ -69,7 +70,7 @@ class FramesFileError(ResultsFileError):
     """A case's frame log that is damaged (truncated, not JSON lines, unreadable); the message says where."""
 
 
-def read_frames(out_dir: str | Path, case: str) -> list[dict]:
+def read_frames(out_dir: str | Path, case: str) -> list[dict[str, Any]]:
     """Every recorded decision of a case, in order (empty when the case has no frame log, or its name is one
     no file can have); :class:`FramesFileError` when the log is damaged."""
     path = frames_path(out_dir, case)
@@ -115,7 +116,7 @@ def _lists_memory(line: str, sample_id: int) -> bool:
 
 
 def frames_retrieving(root: str | Path, sample_id: int, limit: int = 20,
-                      files: int = 200) -> list[tuple[Path, str, dict]]:
+                      files: int = 200) -> list[tuple[Path, str, dict[str, Any]]]:
     """(run folder, case file stem, frame) of recorded decisions that retrieved memory ``sample_id`` (their
     ``memories`` list it), newest runs first (the ``files`` most recent frame logs are searched)."""
     logs = sorted(Path(root).rglob("frames/*.jsonl"), key=lambda p: p.stat().st_mtime, reverse=True)[:files]

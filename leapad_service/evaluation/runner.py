@@ -12,6 +12,7 @@ import threading
 import time
 import traceback
 from collections.abc import Callable, Iterable
+from typing import Any
 
 from pydantic import BaseModel, Field
 
@@ -36,7 +37,7 @@ class EpisodeTask(BaseModel):
     seed: int
     net: str | None = None
     root: str | None = Field(None, description="the directory named in CASES: the fallback scenario root")
-    settings: dict = Field(default_factory=dict)
+    settings: dict[Any, Any] = Field(default_factory=dict)
     run_id: str = ""  #: stamped on the worker's log records
     job: int = Field(0, description="which of several evaluations sharing one pool the episode belongs to")
 
@@ -120,7 +121,7 @@ def run_task(task: EpisodeTask) -> TaskOutput:
             return TaskOutput(result=failed, job=task.job)
 
 
-def _init_worker(settings: dict, owner_pid: int) -> None:
+def _init_worker(settings: dict[str, Any], owner_pid: int) -> None:
     exit_with_owner(owner_pid)
     # a new worker starts with logging unconfigured
     s = Settings(**settings)

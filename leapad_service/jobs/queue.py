@@ -17,13 +17,14 @@ from collections.abc import Iterable
 from concurrent.futures import ThreadPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
 from pathlib import Path
+from typing import Any
 
 from huey import RedisHuey, SqliteHuey
 from pydantic import BaseModel, SecretStr
 
 from leapad_service.config import Settings
 from leapad_service.jobs.store import JobStatus, JobStore
-from leapad_service.learning.reflection import correction_samples, hindsight, llm_reflect
+from leapad_service.learning.reflection import Correction, correction_samples, hindsight, llm_reflect
 from leapad_service.memory.bank import MemoryBank, default_index_path
 from leapad_service.sim.history import ReflectionEvent
 
@@ -42,7 +43,7 @@ def queue_location(settings: Settings) -> str:
     return str(index.with_suffix(".queue")) if index else "leapad-reflection.queue"
 
 
-def get_queue(settings: Settings):
+def get_queue(settings: Settings) -> tuple[Any, Any]:
     """(huey, reflect task) for these settings, created once per process."""
     where = queue_location(settings)
     if where not in _queues:
@@ -67,7 +68,7 @@ def public_settings(settings: Settings) -> str:
     return json.dumps(_without_secrets(settings, settings.model_dump(mode="json")))
 
 
-def _without_secrets(model: BaseModel, dumped: dict) -> dict:
+def _without_secrets(model: BaseModel, dumped: dict[str, Any]) -> dict[str, Any]:
     for name in type(model).model_fields:
         value = getattr(model, name)
         if isinstance(value, SecretStr):
@@ -77,12 +78,12 @@ def _without_secrets(model: BaseModel, dumped: dict) -> dict:
     return dumped
 
 
-def _reflect_task(job_id: str, settings_json: str, task=None) -> dict:
+def _reflect_task(job_id: str, settings_json: str, task: object = None) -> dict[str, Any]:
     # huey's own retry count is per message; the jobs table counts the attempts of the job
     return run_job(job_id, Settings(**json.loads(settings_json)))
 
 
-def reflect(event: ReflectionEvent, settings: Settings):
+def reflect(event: ReflectionEvent, settings: Settings) -> list[Correction]:
     """The corrections for an event from the configured backend."""
     if settings.reflection.backend == "llm":
         from leapad_service.decision.analytic.llm import LLMBackend
@@ -95,7 +96,7 @@ def reflect(event: ReflectionEvent, settings: Settings):
     return hindsight(event, settings.analytic.rules, 1.0 / settings.decision_hz, settings.v_max)
 
 
-def run_job(job_id: str, settings: Settings) -> dict:
+def run_job(job_id: str, settings: Settings) -> dict[str, Any]:
     """One attempt of a job, within the configured time limit; records success or failure in the jobs table.
 
     A failed attempt with attempts left raises, so the queue retries it after ``retry_delay_s``; the last one
@@ -187,7 +188,7 @@ class EmbeddedWorker:
             time.sleep(0.2)
         return store.counts()
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.consumer.stop(graceful=True)
 
 

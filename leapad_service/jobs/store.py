@@ -6,6 +6,7 @@ import builtins
 import hashlib
 from datetime import UTC, datetime
 from enum import StrEnum
+from typing import Any
 
 from sqlalchemy import func, select, update
 
@@ -63,7 +64,7 @@ class JobStore:
             assert row is not None  # just claimed in this transaction
             return ReflectionEvent.model_validate(row.event), row.attempts
 
-    def finish(self, job_id: str, result: dict) -> None:
+    def finish(self, job_id: str, result: dict[str, Any]) -> None:
         """The job succeeded."""
         self._set(job_id, status=JobStatus.DONE.value, result=result, error=None)
 
@@ -71,7 +72,7 @@ class JobStore:
         """An attempt failed; ``final`` when no retry is left."""
         self._set(job_id, status=(JobStatus.FAILED if final else JobStatus.QUEUED).value, error=error)
 
-    def _set(self, job_id: str, **values) -> None:
+    def _set(self, job_id: str, **values: Any) -> None:
         with self.db.session() as s:
             s.execute(update(ReflectionJobRow).where(ReflectionJobRow.id == job_id)
                       .values(updated_at=datetime.now(UTC), **values))

@@ -19,6 +19,7 @@ import json
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -27,6 +28,7 @@ from leapad_service.evaluation.accumulate import town_of
 from leapad_service.evaluation.evaluate import EvalJob, evaluate_many
 from leapad_service.evaluation.experiments import copy_sample_subset
 from leapad_service.evaluation.results import ResultsStore
+from leapad_service.evaluation.runner import TaskOutput
 from leapad_service.jobs.queue import EmbeddedWorker, enqueue
 from leapad_service.jobs.store import JobStore
 from leapad_service.memory.bank import MemoryBank
@@ -54,7 +56,7 @@ def failed(result: CaseResult) -> bool:
     return bool(result.infractions) or result.end_reason is not EndReason.COMPLETED
 
 
-def round_row(name: str, stores: list[ResultsStore], first: list[ResultsStore] | None) -> dict:
+def round_row(name: str, stores: list[ResultsStore], first: list[ResultsStore] | None) -> dict[str, Any]:
     """One round's figures over its seeds (``first``: round 0's stores, seed for seed, to count fixed routes)."""
     summaries = [s.summary() for s in stores]
     means = {k: np.array([getattr(s, f"{k}_mean") for s in summaries]) for k in ("ds", "rc", "is")}
@@ -77,7 +79,7 @@ def round_row(name: str, stores: list[ResultsStore], first: list[ResultsStore] |
     return row
 
 
-def table(rows: list[dict]) -> list[str]:
+def table(rows: list[dict[str, Any]]) -> list[str]:
     """The rounds as a Markdown table."""
     lines = ["| round | DS | RC | IS | infractions | blocked | timeouts | escalated | fixed of failed | newly failed |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
@@ -89,7 +91,7 @@ def table(rows: list[dict]) -> list[str]:
     return lines
 
 
-def closed_loop(inputs: LoopInputs, progress: Callable[[str], None] = lambda _: None) -> dict:
+def closed_loop(inputs: LoopInputs, progress: Callable[[str], None] = lambda _: None) -> dict[str, Any]:
     """Run the three rounds (see the module docstring); writes ``table.md`` and ``summary.json`` into
     ``inputs.out`` and returns the summary."""
     out = inputs.out
@@ -132,8 +134,8 @@ def closed_loop(inputs: LoopInputs, progress: Callable[[str], None] = lambda _: 
     return summary
 
 
-def _collector(sink: list[ReflectionEvent], run_id: str):
-    def collect(output) -> None:
+def _collector(sink: list[ReflectionEvent], run_id: str) -> Callable[[TaskOutput], None]:
+    def collect(output: TaskOutput) -> None:
         for ev in output.events:
             ev.run_id, ev.town = run_id, town_of(ev.case)
         sink.extend(output.events)

@@ -26,7 +26,8 @@ def test_ruff_finds_nothing():
 STRICT = ["leapad_service/__init__.py", "leapad_service/schemas.py", "leapad_service/config.py",
           "leapad_service/errors.py", "leapad_service/logs.py", "leapad_service/metrics_models.py",
           "leapad_service/sim", "leapad_service/memory", "leapad_service/chat_format", "leapad_service/agents",
-          "leapad_service/perception", "leapad_service/decision", "leapad_service/learning"]
+          "leapad_service/perception", "leapad_service/decision", "leapad_service/learning", "leapad_service/jobs",
+          "leapad_service/evaluation", "leapad_service/services", "leapad_service/pipelines"]
 
 
 def test_mypy_strict_passes_on_the_lower_layers(tmp_path):
