@@ -54,3 +54,4 @@ nav:
       - The main job (leapad demo): results/demo.md
       - The closed loop on the hazards: results/loop-hazards.md
       - The closed loop on the real networks: results/loop-realworld.md
+      - "The gate's doubt": results/gate-doubt.md
