@@ -10,7 +10,7 @@ from fastapi.responses import Response
 
 from leapad_service.dashboard.plots import ds_per_route_png, speed_profile_png, ssm_png
 from leapad_service.dashboard.run_index import RunEntry, find_run, list_runs, read_entry
-from leapad_service.dashboard.web import Ctx, LoginDep, PageError, render
+from leapad_service.dashboard.web import Ctx, DashboardContext, LoginDep, PageError, render
 from leapad_service.evaluation.compare import Change, compare
 from leapad_service.evaluation.leaderboard import COLUMNS, RunRow, expert_for, leaderboard_row, sort_rows
 from leapad_service.evaluation.results import FramesFileError, RunDocument, read_frames
@@ -24,7 +24,7 @@ LEADERBOARD_RUNS = 100
 #: decimal that does not move between reloads (the draw is seeded)
 RESAMPLES = 2000
 SSM_PLOT_RUNS = 12
-_rows: dict[tuple, RunRow] = {}
+_rows: dict[tuple[tuple[str, int], tuple[str, int] | None], RunRow] = {}
 
 
 def _stamp(entry: RunEntry) -> tuple[str, int]:
@@ -50,7 +50,7 @@ def _row(entry: RunEntry, expert: RunEntry | None) -> RunRow:
     return _rows[key]
 
 
-def _readable(ctx, run_id: str) -> RunEntry:
+def _readable(ctx: DashboardContext, run_id: str) -> RunEntry:
     folder = find_run(ctx.runs_root, run_id)
     if folder is None:
         raise PageError(404, f"no such run: {run_id}")

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import re
-from typing import Annotated
+from collections.abc import Mapping
+from typing import Annotated, Any
 from urllib.parse import urlencode
 
 from fastapi import APIRouter, Form, Request
@@ -12,7 +13,7 @@ from fastapi.responses import RedirectResponse, Response, StreamingResponse
 
 from leapad_service.chat_format.records import dump_record
 from leapad_service.dashboard.run_index import read_entry
-from leapad_service.dashboard.web import CsrfDep, Ctx, LoginDep, PageError, render
+from leapad_service.dashboard.web import CsrfDep, Ctx, DashboardContext, LoginDep, PageError, render
 from leapad_service.evaluation.results import frames_path, frames_retrieving
 from leapad_service.memory.bank import SampleFilter, SampleNotFoundError
 from leapad_service.memory.filters import MAX_TEXT, FilterError
@@ -26,7 +27,7 @@ DECISIONS = [a.value for a in MetaAction][:4]
 _OFFSET = re.compile(r"^\d{1,12}$")
 
 
-def _filter(q: dict) -> SampleFilter:
+def _filter(q: Mapping[str, str | None]) -> SampleFilter:
     try:
         return SampleFilter.from_query(q)
     except FilterError as exc:
@@ -55,14 +56,14 @@ def memory_page(request: Request, ctx: Ctx, login: LoginDep) -> Response:
                   query=query, sources=[s.value for s in SampleSource], decisions=DECISIONS)
 
 
-def _retrieved_by(ctx, sample_id: int) -> tuple[list[dict], str | None]:
+def _retrieved_by(ctx: DashboardContext, sample_id: int) -> tuple[list[dict[str, Any]], str | None]:
     """The decisions that used the sample, each with its run's case (None where the run cannot tell), or why
     they cannot be listed."""
     try:
         hits = frames_retrieving(ctx.runs_root, sample_id)
     except (OSError, ValueError) as exc:  # a frame log cut mid-line, or not text
         return [], f"a frame log below the runs root is damaged, so the decisions that used it are unknown: {exc}"
-    cases: dict = {}  # run folder -> {frame log name: case}, each results.json read once
+    cases: dict[Any, dict[str, str]] = {}  # run folder -> {frame log name: case}, each results.json read once
     out = []
     for run, stem, frame in hits:
         if run not in cases:

@@ -6,15 +6,19 @@ from __future__ import annotations
 
 import io
 from collections import defaultdict
+from typing import TYPE_CHECKING, Any
 
 from leapad_service.evaluation.metrics import blocked, collided, success
 from leapad_service.schemas import CaseResult
+
+if TYPE_CHECKING:  # matplotlib is imported on first use
+    from matplotlib.figure import Figure
 
 #: bar colours by outcome, colour-blind safe (Okabe-Ito)
 OUTCOME_COLOURS = {"success": "#009E73", "collision": "#D55E00", "blocked": "#E69F00", "other": "#56B4E9"}
 
 
-def _pyplot():
+def _pyplot() -> Any:  # the matplotlib.pyplot module, imported on first use
     import matplotlib
 
     matplotlib.use("Agg")
@@ -23,7 +27,7 @@ def _pyplot():
     return plt
 
 
-def _png(fig) -> bytes:
+def _png(fig: Figure) -> bytes:
     plt = _pyplot()
     buf = io.BytesIO()
     try:
@@ -91,7 +95,7 @@ def ssm_png(runs: list[tuple[str, list[CaseResult]]]) -> bytes:
     return _png(fig)
 
 
-def speed_profile_png(case_id: str, series: list[tuple[str, list[dict]]]) -> bytes:
+def speed_profile_png(case_id: str, series: list[tuple[str, list[dict[str, Any]]]]) -> bytes:
     """Speed against distance along the route for one case, one line per run (its recorded decisions)."""
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(8, 3.4), dpi=90)

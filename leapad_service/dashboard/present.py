@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 
 @dataclass(frozen=True)
@@ -30,7 +31,7 @@ def readable(value: object) -> str:
     return str(value)
 
 
-def fields(data: Mapping | None) -> list[Field]:
+def fields(data: Mapping[str, Any] | None) -> list[Field]:
     """The entries of ``data`` in order; the memory samples a reflection wrote (``samples``) link to their pages."""
     out = []
     for key, value in (data or {}).items():

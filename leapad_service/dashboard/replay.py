@@ -6,18 +6,19 @@ import io
 import logging
 import math
 from functools import lru_cache
+from typing import Any
 
 log = logging.getLogger(__name__)
 
 
 @lru_cache(maxsize=8)
-def _net(path: str):
+def _net(path: str) -> Any:  # a sumolib Net (sumolib is untyped)
     import sumolib
 
     return sumolib.net.readNet(path, withInternal=True)
 
 
-def render_replay(frame: dict, case: str) -> bytes:
+def render_replay(frame: dict[str, Any], case: str) -> bytes:
     """Bird's-eye PNG of one recorded frame: lanes of the network near the ego, the ego and its critical objects."""
     import matplotlib
 
@@ -45,7 +46,7 @@ def render_replay(frame: dict, case: str) -> bytes:
     except Exception as exc:  # a replay without lanes is still worth showing
         log.warning("replay of %s drawn without lanes: %s", case, exc)
 
-    def box(x, y, heading_deg, length, width, color, label):
+    def box(x: float, y: float, heading_deg: float, length: float, width: float, color: str, label: str) -> None:
         a = math.radians(heading_deg)
         fx, fy = math.sin(a), math.cos(a)
         lx, ly = -fy, fx

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Annotated
+from typing import Annotated, Any
 from urllib.parse import quote, urlencode
 
 from fastapi import APIRouter, Query
@@ -13,7 +13,7 @@ from fastapi.responses import Response
 from leapad_service.dashboard.charts import bar_chart
 from leapad_service.dashboard.replay import render_replay
 from leapad_service.dashboard.run_index import RunEntry, find_run, list_runs, read_entry
-from leapad_service.dashboard.web import Ctx, LoginDep, PageError, render
+from leapad_service.dashboard.web import Ctx, DashboardContext, LoginDep, PageError, render
 from leapad_service.evaluation.results import RunDocument, read_frames
 
 router = APIRouter()
@@ -26,27 +26,27 @@ CHART_RUNS = 20
 class Timeline:
     """A case's recorded decisions, or why there are none to show, and its replay, or why there is none."""
 
-    frames: list[dict]
+    frames: list[dict[str, Any]]
     damaged: str | None = None
     replay: str | None = None
     no_replay: str | None = None
 
 
-def _entry(ctx, run_id: str) -> RunEntry:
+def _entry(ctx: DashboardContext, run_id: str) -> RunEntry:
     folder = find_run(ctx.runs_root, run_id)
     if folder is None:
         raise PageError(404, "no such run")
     return read_entry(ctx.runs_root, folder)
 
 
-def _readable(ctx, run_id: str) -> tuple[RunEntry, RunDocument]:
+def _readable(ctx: DashboardContext, run_id: str) -> tuple[RunEntry, RunDocument]:
     entry = _entry(ctx, run_id)
     if entry.doc is None:
         raise PageError(409, f"run {run_id}: {entry.damaged}")
     return entry, entry.doc
 
 
-def _frames(entry: RunEntry, doc: RunDocument, case: str) -> list[dict]:
+def _frames(entry: RunEntry, doc: RunDocument, case: str) -> list[dict[str, Any]]:
     """The case's frames; :class:`ValueError` (a JSON or encoding error) when its frame log is damaged."""
     if case not in {c.case for c in doc.cases}:
         raise PageError(404, "no such case in this run")
@@ -56,7 +56,7 @@ def _frames(entry: RunEntry, doc: RunDocument, case: str) -> list[dict]:
     return frames
 
 
-def nearest_scene(frames: list[dict], t: float) -> dict | None:
+def nearest_scene(frames: list[dict[str, Any]], t: float) -> dict[str, Any] | None:
     """The frame with a recorded scene nearest ``t``, one at or before it preferred; None when none has a scene."""
     scenes = [f for f in frames if f.get("scene_data")]
     return min(scenes, key=lambda f: abs(f["time"] - t) + (0 if f["time"] <= t else 1000), default=None)

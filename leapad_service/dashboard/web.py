@@ -9,7 +9,7 @@ from __future__ import annotations
 import hmac
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import Depends, Request
 from fastapi.responses import HTMLResponse, RedirectResponse, Response
@@ -64,7 +64,8 @@ class PageError(LeapadError):
 
 def get_context(request: Request) -> DashboardContext:
     """The app's dashboard context."""
-    return request.app.state.dashboard
+    ctx: DashboardContext = request.app.state.dashboard
+    return ctx
 
 
 Ctx = Annotated[DashboardContext, Depends(get_context)]
@@ -97,7 +98,7 @@ async def checked_form(request: Request, login: LoginDep) -> Login:
 CsrfDep = Annotated[Login, Depends(checked_form)]
 
 
-def render(name: str, login: Login | None = None, status: int = 200, **values) -> HTMLResponse:
+def render(name: str, login: Login | None = None, status: int = 200, **values: Any) -> HTMLResponse:
     """A page from the package's templates (every value escaped)."""
     html = env.get_template(name).render(csrf=login.csrf if login else None, **values)
     return HTMLResponse(html, status_code=status)
