@@ -27,11 +27,12 @@ STRICT = ["leapad_service/__init__.py", "leapad_service/schemas.py", "leapad_ser
           "leapad_service/errors.py", "leapad_service/logs.py", "leapad_service/metrics_models.py",
           "leapad_service/sim", "leapad_service/memory", "leapad_service/chat_format", "leapad_service/agents",
           "leapad_service/perception", "leapad_service/decision", "leapad_service/learning", "leapad_service/jobs",
-          "leapad_service/evaluation", "leapad_service/services", "leapad_service/pipelines"]
+          "leapad_service/evaluation", "leapad_service/services", "leapad_service/pipelines", "leapad_service/dashboard"]
 
 
-def test_mypy_strict_passes_on_the_lower_layers(tmp_path):
-    out = _run("mypy", "--strict", "--cache-dir", str(tmp_path / "mypy"), *STRICT)
+def test_mypy_strict_passes_on_the_lower_layers():
+    # a cache of its own beside the plain run's (the options differ): cold, the strict list takes a minute or two
+    out = _run("mypy", "--strict", "--cache-dir", str(ROOT / ".mypy_cache" / "strict"), *STRICT)
     assert out.returncode == 0, out.stdout + out.stderr
 
 
