@@ -18,7 +18,8 @@ from leapad_service.api.routes import cases, health, jobs, memory, runs
 from leapad_service.api.runs import RunsService
 from leapad_service.api.security import SecurityHeaders, validation_error
 from leapad_service.config import Settings
-from leapad_service.dashboard import DashboardContext, include_dashboard
+from leapad_service.dashboard import include_dashboard
+from leapad_service.dashboard.web import DashboardContext
 from leapad_service.jobs.store import JobStore
 from leapad_service.memory.bank import MemoryBank
 
