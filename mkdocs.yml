@@ -55,3 +55,4 @@ nav:
       - The closed loop on the hazards: results/loop-hazards.md
       - The closed loop on the real networks: results/loop-realworld.md
       - "The gate's doubt": results/gate-doubt.md
+      - System I behind the gate on the real networks: results/gate-realworld.md

@@ -18,7 +18,8 @@ from leapad_service.schemas import MetaAction
 
 #: the gate's sentences (decision/gate.py), by how each starts or what it says
 KINDS = (("confidence", "System I's confidence"), ("red light", "red light "), ("pedestrian", "pedestrian "),
-         ("time to collision", "time to collision"), ("leader", "ahead in my path"))
+         ("time to collision", "time to collision"), ("leader", "ahead in my path"),
+         ("junction right of way", "has the right of way where our paths meet"))
 
 
 def kind_of(reason: str) -> str:

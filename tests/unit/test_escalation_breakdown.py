@@ -23,10 +23,12 @@ def test_escalations_are_counted_by_check_and_by_answer(tmp_path):
                             "under 0.6", "AC"),
               frame("AC", "System I's confidence 0.40 is under 0.6; car c1 ahead in my path, gap 3.0 m at 0.0 m/s: "
                           "inside my stopping distance from 6.0 m/s", "AC")]
+    frames.append(frame("DC", "car c2 has the right of way where our paths meet 15.0 m ahead and gets there 0.0 s "
+                              "from me at 8.0 m/s, inside the 1.5 m margin", "IDLE"))
     (tmp_path / "run" / "frames" / "case.jsonl").write_text("\n".join(json.dumps(f) for f in frames) + "\n")
     lines = breakdown.breakdown([tmp_path / "run"])
-    assert lines[0] == "1 runs, 6 decisions, 3 escalated (50.0%)."
-    assert "| red light | 1 | 16.7% |" in lines and "| confidence | 1 | 16.7% |" in lines
-    assert "| confidence + leader | 1 | 16.7% |" in lines
-    assert "| more cautious | 2 | 33.3% |" in lines and "| the same | 1 | 16.7% |" in lines
+    assert lines[0] == "1 runs, 7 decisions, 4 escalated (57.1%)."
+    assert "| red light | 1 | 14.3% |" in lines and "| confidence | 1 | 14.3% |" in lines
+    assert "| confidence + leader | 1 | 14.3% |" in lines and "| junction right of way | 1 | 14.3% |" in lines
+    assert "| more cautious | 3 | 42.9% |" in lines and "| the same | 1 | 14.3% |" in lines
     assert "| less cautious | 0 | 0.0% |" in lines
