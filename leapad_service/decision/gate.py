@@ -4,9 +4,10 @@ and its calibrated confidence; a proposal that fails either is decided by System
 The check is deliberately cheap and one-sided: it never asks whether slowing down is wise, only whether an
 action that keeps or gains speed (AC, IDLE) leaves the ego unable to respect a constraint it can see (a red
 light, a pedestrian on a crossing, a leader, a road user with the right of way at a junction conflict, a short
-time to collision), and whether System I is sure that nothing more cautious is called for. A STOP always
-passes; a DC fails only where System I itself doubts it should not stop: the gate escalates doubt, it does not
-drive.
+time to collision), and whether System I is sure that nothing more cautious is called for. While the ego
+moves, a STOP always passes and a DC fails only where System I itself doubts it should not stop; once it has
+waited ``patience_s`` (the rules' bounded waiting), System I's doubt that waiting on is right is escalated too,
+since that doubt is what leaves an ego blocked. The gate escalates doubt, it does not drive.
 """
 
 from __future__ import annotations
@@ -28,6 +29,9 @@ from leapad_service.schemas import (
 #: conflicts at a junction, where SUMO's junction model says who goes first
 _JUNCTION = (ConflictKind.CROSS, ConflictKind.MERGE)
 _MOVING = 0.1  #: [m/s] below this a road user is taken as standing
+
+#: what a standing ego's waiting is made of: either keeps it where it is
+_WAITING = (MetaAction.DC, MetaAction.STOP)
 
 #: actions that keep or gain speed: the only ones a hard constraint can veto
 _PRESSING = (MetaAction.AC, MetaAction.IDLE, MetaAction.LCL, MetaAction.LCR)
@@ -137,7 +141,15 @@ def check(action: MetaAction, confidence: float | None, scene: SceneDescription,
     ``probs``, its distribution over the actions (None for either: the model gave none, and only the hard
     constraints are checked). ``gate.doubt`` says which confidence is held against ``gate.min_confidence``."""
     reasons = hard_constraint_failures(action, scene, rules, gate, v_max)
-    if gate.doubt == "caution" and probs is not None:
+    waited = scene.ego.waiting_s
+    if gate.doubt == "caution" and probs is not None and action in _WAITING and waited >= rules.patience_s:
+        # a wait long enough for the rules' own bounded waiting to reconsider it: doubt about going on waiting
+        # is what can leave the ego blocked, so it is escalated too
+        sure = sum(probs.get(a, 0.0) for a in _WAITING)
+        if sure < gate.min_confidence:
+            reasons.append(f"System I's confidence that waiting longer is called for, after {waited:.0f} s, "
+                           f"{sure:.2f}, is under {gate.min_confidence:g}")
+    elif gate.doubt == "caution" and probs is not None:
         sure = cautious_enough(action, probs)
         if sure < gate.min_confidence:
             reasons.append(f"System I's confidence that nothing more cautious than {action.value} is called for, "

@@ -2,6 +2,7 @@
 rounds' figures come from their own runs, the user's bank is left as it was."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -25,7 +26,8 @@ def test_the_loop_reflects_on_failures_and_the_gate_escalates(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "leapad_service.cli", "experiment", "loop", *cases, "--model",
                            str(tmp_path / "model"), "--memory", f"sqlite:///{tmp_path / 'bank.db'}", "--seeds", "1",
                            "--workers", "1", "--out", str(tmp_path / "loop")], capture_output=True, text=True,
-                          timeout=900)
+                          timeout=900, env={**os.environ, "LEAPAD_GATE__MIN_CONFIDENCE": "0.7"})
+    # (this small model stands where it should drive, at about 0.62 for STOP: above the default threshold)
     assert proc.returncode == 0, proc.stderr[-3000:]
     summary = json.loads((tmp_path / "loop/summary.json").read_text())
     alone, memory, gated = summary["rounds"]

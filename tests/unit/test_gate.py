@@ -128,6 +128,17 @@ def test_doubt_between_two_safe_speeds_is_not_doubt_about_braking():
     assert check(IDLE, 0.48, scene(), RULES, GateSettings(doubt="action"), 8.3, torn).escalate
 
 
+def test_doubt_about_waiting_on_is_escalated_once_the_ego_has_waited_the_patience():
+    torn = {AC: 0.38, IDLE: 0.0, DC: 0.0, STOP: 0.62}
+    standing = scene(speed=0.0, target=0.0)
+    assert not check(STOP, 0.62, standing, RULES, GATE, 8.3, torn).escalate  # a STOP passes while moving on
+    standing.ego.waiting_s = RULES.patience_s
+    verdict = check(STOP, 0.62, standing, RULES, GateSettings(min_confidence=0.7), 8.3, torn)
+    assert verdict.reasons == ("System I's confidence that waiting longer is called for, after 8 s, 0.62, is "
+                               "under 0.7",)
+    assert not check(STOP, 0.62, standing, RULES, GATE, 8.3, torn).escalate  # sure enough at 0.6
+
+
 class _Proposer:
     name, native_driver, perceives = "heuristic", False, True
 
