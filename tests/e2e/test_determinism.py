@@ -48,6 +48,9 @@ def pipeline(repo: Path, workers: int, drive: list[str]) -> dict:
     w = str(workers)
     cli(repo, "accumulate", *drive, "--memory", bank, "--out", "runs/acc", "--workers", w)
     cli(repo, "train", "--memory", bank, "--out", "runs/model", "--epochs", "2", "--seed", "3")
+    # the gated eval stores System II's answers in the bank after it; a later eval must see the bank it saw
+    (repo / "runs" / "before-eval").mkdir()
+    shutil.copy(repo / "runs" / "bank.db", repo / "runs" / "before-eval" / "bank.db")
     cli(repo, "eval", *TEST, "--agent", "heuristic", "--model", "runs/model", "--memory", bank, "--out", "runs/eval",
         "--workers", w)
     with create_engine(bank).connect() as c:
@@ -74,7 +77,7 @@ def test_two_directories_and_worker_counts_give_the_same_model_and_records(tmp_p
     assert a["eval"] == b["eval"]
     assert {r["case_id"] for r in a["eval"]} == {"towns/grid_signals/short/06", "towns/grid_signals/short/07"}
     if importlib.util.find_spec("ray") is not None:  # the Ray executor gives the local records too
-        bank = f"sqlite:///{two / 'runs' / 'bank.db'}"
+        bank = f"sqlite:///{two / 'runs' / 'before-eval' / 'bank.db'}"
         cli(two, "eval", *TEST, "--agent", "heuristic", "--model", "runs/model", "--memory", bank, "--out",
-            "runs/eval-ray", "--workers", "2", "--executor", "ray")
+            "runs/eval-ray", "--workers", "2", "--executor", "ray", "--no-learn")
         assert records(two / "runs" / "eval-ray" / "results.json") == a["eval"]
