@@ -43,7 +43,7 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     │   ├── CheckpointError (ValueError)          learning.train: a checkpoint folder that cannot be loaded
     │   ├── PromptBudgetError (ValueError)        learning.lm.prompt: prompt and scene overflow context
     │   ├── ReplyFormatError (ValueError)         chat_format.prompt: a reply off the output format
-    │   └── TrainingDiedError (RuntimeError)      cli.demo: a training worker died before it answered
+    │   └── TrainingDiedError (RuntimeError)      pipelines.parallel_training: a training worker died
     ├── NotFoundError                             errors: mixin of the "no such ..." errors (404)
     ├── PageError                                 dashboard.web: a dashboard request that cannot be served
     ├── RunError                                  errors: base of the errors of runs and their files

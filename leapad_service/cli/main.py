@@ -317,15 +317,18 @@ def demo_cmd(
     score it again on the corrected routes and on routes no reflection touched."""
     import sys
 
-    from leapad_service.cli.demo import default_cache_dir, run_demo
     from leapad_service.memory.encoders import EncoderError, check_local_encoder
+    from leapad_service.pipelines.demo import DemoInputs, run_demo
+    from leapad_service.pipelines.stage_cache import default_cache_dir
 
     try:
         check_local_encoder(get_settings().memory.embeddings)
     except EncoderError as exc:
         _fail(exc)
-    rows = run_demo(out, get_settings(), workers, echo=typer.echo, seeds=seeds,
-                    cache_dir=(cache_dir or default_cache_dir()) if cache else None, progress=sys.stderr.isatty())
+    inputs = DemoInputs(out, get_settings(), workers, seeds=seeds,
+                        cache_dir=(cache_dir or default_cache_dir()) if cache else None,
+                        progress_bars=sys.stderr.isatty())
+    rows = run_demo(inputs, progress=typer.echo)
     typer.echo("\n".join(rows))
     typer.echo(f"summary: {out / 'summary.md'}  plot: {out / 'summary.png'}")
 

@@ -3,9 +3,9 @@ labelled axes, no Python repr, a legend over no bar and a value over every bar."
 
 import pytest
 
-from leapad_service.cli.demo_report import figure, lift, route_row, seed_row
 from leapad_service.dashboard.charts import CHAR_W, LINE_H, bar_chart, format_value, nice_ticks, wrap_label
 from leapad_service.dashboard.present import fields, readable
+from leapad_service.pipelines.demo_report import figure, lift, route_row, seed_row
 from leapad_service.schemas import RunSummary
 
 

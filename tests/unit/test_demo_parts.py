@@ -2,10 +2,10 @@
 
 import sqlite3
 
-from leapad_service.cli.demo import split_test_routes
-from leapad_service.cli.demo_cache import StageCache, code_version, stage_key
-from leapad_service.cli.demo_report import lift, lift_table, plot, route_row, seed_row, table
 from leapad_service.config import Settings
+from leapad_service.pipelines.benchmark import split_test_routes
+from leapad_service.pipelines.demo_report import lift, lift_table, plot, route_row, seed_row, table
+from leapad_service.pipelines.stage_cache import StageCache, code_version, stage_key
 from leapad_service.schemas import RunSummary
 
 CASES = [("towns/t/short/00", "a" * 64), ("towns/t/short/01", "b" * 64)]

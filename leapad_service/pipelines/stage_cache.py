@@ -13,12 +13,14 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import os
 import shutil
 import sqlite3
 import tempfile
 from functools import lru_cache
 from importlib import metadata
 from pathlib import Path
+from typing import Any
 
 from leapad_service.config import Settings
 
@@ -27,14 +29,19 @@ log = logging.getLogger(__name__)
 #: distributions whose version can change what the demo computes
 _LIBRARIES = ("libsumo", "eclipse-sumo", "sumolib", "wordllama", "faiss-cpu", "numpy", "pydantic")
 #: settings that say where things go or how fast, never what comes out
-_VOLATILE = {"workers": None, "api": None, "services": None,
+_VOLATILE: dict[str, tuple[str, ...] | None] = {"workers": None, "api": None, "services": None,
              "memory": ("url", "index_path", "refresh_s"), "reflection": None, "heuristic": ("model",)}
+
+
+def default_cache_dir() -> Path:
+    """``$XDG_CACHE_HOME/leapad-service/demo`` (``~/.cache/...`` when unset)."""
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "leapad-service" / "demo"
 
 
 @lru_cache(maxsize=1)
 def code_version() -> str:
     """Digest of the package's source files and the versions of SUMO and the libraries results depend on."""
-    package = Path(__file__).resolve().parent.parent  # the whole package, not only cli/
+    package = Path(__file__).resolve().parent.parent  # the whole package, not only pipelines/
     digest = hashlib.sha256()
     for path in sorted(package.rglob("*.py")):
         digest.update(path.relative_to(package).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
@@ -46,7 +53,7 @@ def code_version() -> str:
     return digest.hexdigest()
 
 
-def result_settings(settings: Settings) -> dict:
+def result_settings(settings: Settings) -> dict[str, Any]:
     """The settings as JSON, without those that only say where output goes or how many workers run."""
     data = settings.model_dump(mode="json")
     for key, fields in _VOLATILE.items():
@@ -58,7 +65,7 @@ def result_settings(settings: Settings) -> dict:
     return data
 
 
-def stage_key(stage: str, cases: list[tuple[str, str]], settings: Settings, **extra) -> str:
+def stage_key(stage: str, cases: list[tuple[str, str]], settings: Settings, **extra: Any) -> str:
     """The cache key of a stage over ``cases`` given as (case id, case hash)."""
     doc = {"stage": stage, "cases": sorted(cases), "settings": result_settings(settings), "code": code_version(),
            **extra}
@@ -116,7 +123,7 @@ class StageCache:
         log.info("restored %s from the cache (%s)", stage, entry)
         return True
 
-    def store(self, stage: str, key: str, sources: dict[str, Path], manifest: dict) -> None:
+    def store(self, stage: str, key: str, sources: dict[str, Path], manifest: dict[str, Any]) -> None:
         """Save ``sources`` (name -> file or folder) as the entry of ``stage`` under ``key``."""
         entry = self._entry(stage, key)
         if entry is None or self.root is None or self.has(stage, key):
