@@ -24,6 +24,7 @@ from torch import nn
 
 from leapad_service.config import mask_url
 from leapad_service.errors import ModelError
+from leapad_service.fitloop import Epoch, FitPlan, fit, seed_everything
 from leapad_service.learning.calibration import expected_calibration_error, fit_temperature, softmax
 from leapad_service.learning.features import ACTIONS, Vocabulary
 from leapad_service.learning.memory_mix import MixConfig, calibrate, unit_rows
@@ -136,8 +137,7 @@ def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress: Callable[[int
           ) -> dict[str, Any]:
     """Train on ``bank`` and write the checkpoint folder ``out``; returns the metrics."""
     t0 = time.perf_counter()
-    torch.manual_seed(cfg.seed)
-    torch.set_num_threads(cfg.threads)
+    seed_everything(cfg.seed, cfg.threads)
     rng = np.random.default_rng(cfg.seed)
     filt = SampleFilter(town=cfg.town, exclude_town=cfg.exclude_town)
     base = load_checkpoint(Path(cfg.init_from)) if cfg.init_from else None
@@ -165,26 +165,22 @@ def train(bank: MemoryBank, out: Path, cfg: TrainConfig, progress: Callable[[int
     counts = np.bincount(data.decisions[train_rows], minlength=len(ACTIONS)).astype(np.float32)
     weights = torch.from_numpy(counts.sum() / np.maximum(counts, 1.0) / len(ACTIONS)).clamp(max=5.0)
     loss_fn = nn.CrossEntropyLoss(weight=weights)
-    history = []
-    for epoch in range(cfg.epochs):
+
+    def layout(_: int) -> Epoch[np.ndarray]:
         model.train()
         order = rng.permutation(train_rows)
-        total = 0.0
-        for start in range(0, len(order), cfg.batch_size):
-            rows = order[start:start + cfg.batch_size]
-            shots = rng.integers(0, cfg.shots + 1, size=len(rows))
-            scene = _tensors({"objects": data.objects[rows], "mask": data.mask[rows], "ego": data.ego[rows],
-                              "tokens": data.tokens[rows]})
-            mem = _tensors(memory.memory_arrays([neigh[i][:n] for i, n in zip(rows, shots)], cfg.shots))
-            logits, _ = model(scene, mem)
-            loss = loss_fn(logits, torch.from_numpy(data.decisions[rows]))
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            total += float(loss.detach()) * len(rows)
-        history.append(round(total / len(train_rows), 4))
-        if progress:
-            progress(epoch + 1, cfg.epochs, history[-1])
+        return Epoch([order[s:s + cfg.batch_size] for s in range(0, len(order), cfg.batch_size)], len(train_rows))
+
+    def batch_loss(rows: np.ndarray) -> tuple[torch.Tensor, int]:
+        shots = rng.integers(0, cfg.shots + 1, size=len(rows))
+        scene = _tensors({"objects": data.objects[rows], "mask": data.mask[rows], "ego": data.ego[rows],
+                          "tokens": data.tokens[rows]})
+        mem = _tensors(memory.memory_arrays([neigh[i][:n] for i, n in zip(rows, shots)], cfg.shots))
+        logits, _ = model(scene, mem)
+        return loss_fn(logits, torch.from_numpy(data.decisions[rows])), len(rows)
+
+    history = fit(opt, layout, batch_loss, FitPlan(epochs=cfg.epochs),
+                  on_epoch=(lambda p: progress(p.epoch, p.epochs, p.loss)) if progress else None).epoch_losses
     metrics = {
         "train_loss": history,
         "train_accuracy": round(_accuracy(model, data, memory, train_rows, neigh, cfg.shots), 4),

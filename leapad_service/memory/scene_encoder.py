@@ -24,6 +24,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from pydantic import BaseModel, Field
 
+from leapad_service.fitloop import Epoch, FitPlan, fit, seed_everything
+
 if TYPE_CHECKING:
     import torch
 
@@ -225,8 +227,7 @@ def train_encoder(texts: list[str], decisions: list[str], out: Path, cfg: Encode
     if len(texts) < 8:
         raise ValueError(f"{len(texts)} texts are too few to train a scene encoder (at least 8)")
     t0 = time.perf_counter()
-    torch.manual_seed(cfg.seed)
-    torch.set_num_threads(1)  # bit-reproducible, and small ops gain nothing from more threads
+    seed_everything(cfg.seed, threads=1)  # bit-reproducible, and small ops gain nothing from more threads
     rng = np.random.default_rng(cfg.seed)
     counts: dict[str, int] = {}
     for t in texts:
@@ -246,35 +247,32 @@ def train_encoder(texts: list[str], decisions: list[str], out: Path, cfg: Encode
     opt = torch.optim.Adam(params.values(), lr=cfg.lr)
     labels = {a: i for i, a in enumerate(sorted(set(decisions)))}
     y_all = np.asarray([labels[a] for a in decisions])
-    history: list[float] = []
-    for epoch in range(cfg.epochs):
+
+    def layout(_: int) -> Epoch[np.ndarray]:
         order = rng.permutation(len(texts))
-        total = 0.0
-        for start in range(0, len(order), cfg.batch_size):
-            rows = order[start:start + cfg.batch_size]
-            if len(rows) < 2:
-                continue
-            za, zb = (_pool(params, _torch_batch([vocab.featurise(augment(texts[i], rng, cfg)) for i in rows]), torch)
-                      for _ in range(2))
-            # standardised with the batch's statistics while training, the whole bank's once trained
-            mean, scale = pooled_stats(torch.cat([za, zb]), torch)
-            a, b = _head(params, za, mean, scale, torch), _head(params, zb, mean, scale, torch)
-            logits = a @ b.T / cfg.temperature
-            target = torch.arange(len(rows))
-            loss = (torch.nn.functional.cross_entropy(logits, target)
-                    + torch.nn.functional.cross_entropy(logits.T, target)) / 2
-            if cfg.decision_weight:
-                y = torch.from_numpy(y_all[rows])
-                same = (y[:, None] == y[None, :]).float()
-                log_p = torch.log_softmax(logits, dim=1)
-                loss = loss + cfg.decision_weight * -(same * log_p).sum(1).div(same.sum(1)).mean()
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            total += float(loss.detach()) * len(rows)
-        history.append(round(total / len(texts), 4))
-        if progress:
-            progress(epoch + 1, cfg.epochs, history[-1])
+        # a lone scene has no other scene to be told apart from
+        return Epoch([rows for rows in (order[s:s + cfg.batch_size] for s in range(0, len(order), cfg.batch_size))
+                      if len(rows) >= 2], len(texts))
+
+    def batch_loss(rows: np.ndarray) -> tuple[torch.Tensor, int]:
+        za, zb = (_pool(params, _torch_batch([vocab.featurise(augment(texts[i], rng, cfg)) for i in rows]), torch)
+                  for _ in range(2))
+        # standardised with the batch's statistics while training, the whole bank's once trained
+        mean, scale = pooled_stats(torch.cat([za, zb]), torch)
+        a, b = _head(params, za, mean, scale, torch), _head(params, zb, mean, scale, torch)
+        logits = a @ b.T / cfg.temperature
+        target = torch.arange(len(rows))
+        loss = (torch.nn.functional.cross_entropy(logits, target)
+                + torch.nn.functional.cross_entropy(logits.T, target)) / 2
+        if cfg.decision_weight:
+            y = torch.from_numpy(y_all[rows])
+            same = (y[:, None] == y[None, :]).float()
+            log_p = torch.log_softmax(logits, dim=1)
+            loss = loss + cfg.decision_weight * -(same * log_p).sum(1).div(same.sum(1)).mean()
+        return loss, len(rows)
+
+    history = fit(opt, layout, batch_loss, FitPlan(epochs=cfg.epochs),
+                  on_epoch=(lambda p: progress(p.epoch, p.epochs, p.loss)) if progress else None).epoch_losses
     with torch.no_grad():
         pooled = torch.cat([_pool(params, _torch_batch([vocab.featurise(t) for t in texts[i:i + 512]]), torch)
                             for i in range(0, len(texts), 512)])

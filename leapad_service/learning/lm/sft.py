@@ -26,6 +26,7 @@ from pydantic import BaseModel, Field
 from leapad_service.chat_format.prompt import prompt_id
 from leapad_service.chat_format.shots import COMPACT_SYSTEM_PROMPT, HEURISTIC_SYSTEM_PROMPT, messages
 from leapad_service.config import mask_url
+from leapad_service.fitloop import Epoch, FitPlan, fit, seed_everything
 from leapad_service.learning.hf import load, pick_device
 from leapad_service.learning.lm.prompt import PromptBudgetError, chat_counter, fit_shots, prompt_ids
 from leapad_service.learning.lm.runtime import META_FILE, LMRunner, context_length
@@ -134,12 +135,8 @@ def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig,
     from transformers import get_cosine_schedule_with_warmup
 
     t0, cpu0 = time.perf_counter(), time.process_time()
-    random.seed(cfg.seed)
-    np.random.seed(cfg.seed)
-    torch.manual_seed(cfg.seed)
     device = pick_device(cfg.device)
-    if device == "cpu":
-        torch.set_num_threads(cfg.threads)
+    seed_everything(cfg.seed, cfg.threads if device == "cpu" else None)
     bf16 = device == "cuda" and torch.cuda.is_bf16_supported()
     tokenizer, model = load(base, device, bf16=bf16)
     context = cfg.context or context_length(model, tokenizer)
@@ -168,8 +165,11 @@ def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig,
     sched = get_cosine_schedule_with_warmup(opt, int(cfg.warmup_ratio * total_steps), total_steps)
     rng = random.Random(cfg.seed)
     pad = tokenizer.pad_token_id
-    losses, step, stopped_early, tokens_seen = [], 0, False, 0
-    for epoch in range(cfg.epochs):
+    examples: list[tuple[list[int], list[int]]] = []
+    too_long = tokens_seen = 0
+
+    def layout(epoch: int) -> Epoch[list[tuple[list[int], list[int]]]]:
+        nonlocal examples, too_long
         examples, too_long = _examples(tokenizer, index, memory, train_rows, cfg.shots, budget, rng, neigh, system)
         if not examples:
             raise ValueError(f"no training sample's scene fits the {budget} prompt tokens the context leaves: "
@@ -177,33 +177,27 @@ def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig,
         if too_long and epoch == 0:
             log.warning("train-lm: %d of %d samples left out, their scene alone exceeds the %d prompt tokens of "
                         "the context", too_long, len(train_rows), budget)
-        batches = _batches(examples, cfg.batch_size, rng)
-        for b, batch_ids in enumerate(batches):
-            batch = [examples[i] for i in batch_ids]
-            width = max(len(ids) for ids, _ in batch)
-            input_ids = torch.tensor([ids + [pad] * (width - len(ids)) for ids, _ in batch], device=device)
-            labels = torch.tensor([lab + [-100] * (width - len(lab)) for _, lab in batch], device=device)
-            # Right padding needs no attention mask in a causal LM (no real token attends to a later pad), and
-            # without one the attention runs its fused causal kernel instead of a masked one several times slower.
-            with torch.autocast(device_type="cuda", dtype=torch.bfloat16, enabled=bf16):
-                loss = model(input_ids=input_ids, labels=labels).loss
-            (loss / cfg.grad_accum).backward()
-            tokens_seen += sum(len(ids) for ids, _ in batch)
-            losses.append(float(loss.detach()))
-            if (b + 1) % cfg.grad_accum == 0 or b + 1 == len(batches):
-                torch.nn.utils.clip_grad_norm_(params, 1.0)
-                opt.step()
-                sched.step()
-                opt.zero_grad(set_to_none=True)
-                step += 1
-                if progress:
-                    progress(epoch + 1, step, total_steps, float(np.mean(losses[-cfg.grad_accum:])))
-            if cfg.time_limit_s and time.perf_counter() - t0 > cfg.time_limit_s:
-                stopped_early = True
-                break
-        if stopped_early:
-            log.warning("train-lm stopped at its time limit after %d of %d steps", step, total_steps)
-            break
+        return Epoch([[examples[i] for i in ids] for ids in _batches(examples, cfg.batch_size, rng)], len(examples))
+
+    def batch_loss(batch: list[tuple[list[int], list[int]]]) -> tuple[torch.Tensor, int]:
+        nonlocal tokens_seen
+        width = max(len(ids) for ids, _ in batch)
+        input_ids = torch.tensor([ids + [pad] * (width - len(ids)) for ids, _ in batch], device=device)
+        labels = torch.tensor([lab + [-100] * (width - len(lab)) for _, lab in batch], device=device)
+        # Right padding needs no attention mask in a causal LM (no real token attends to a later pad), and
+        # without one the attention runs its fused causal kernel instead of a masked one several times slower.
+        with torch.autocast(device_type="cuda", dtype=torch.bfloat16, enabled=bf16):
+            loss: torch.Tensor = model(input_ids=input_ids, labels=labels).loss
+        tokens_seen += sum(len(ids) for ids, _ in batch)
+        return loss, len(batch)
+
+    plan = FitPlan(epochs=cfg.epochs, grad_accum=cfg.grad_accum, clip_norm=1.0,
+                   deadline=t0 + cfg.time_limit_s if cfg.time_limit_s else None)
+    run = fit(opt, layout, batch_loss, plan, scheduler=sched,
+              on_step=(lambda p: progress(p.epoch, p.step, total_steps, p.loss)) if progress else None)
+    if run.stopped_early:
+        log.warning("train-lm stopped at its time limit after %d of %d steps", run.steps, total_steps)
+    losses = run.batch_losses
     train_s, train_cpu = time.perf_counter() - t0, time.process_time() - cpu0
     if use_lora:
         model = model.merge_and_unload()
@@ -224,7 +218,7 @@ def train_lm(bank: MemoryBank, base: Path, out: Path, cfg: LMTrainConfig,
         "training": {"device": device, "bf16": bf16, "lora": use_lora, "gradient_checkpointing": ckpt,
                      "examples_per_epoch": len(examples), "too_long_for_context": too_long,
                      "val_samples": int(len(val_rows)),
-                     "steps": step, "planned_steps": total_steps, "stopped_at_time_limit": stopped_early,
+                     "steps": run.steps, "planned_steps": total_steps, "stopped_at_time_limit": run.stopped_early,
                      "first_loss": round(losses[0], 4), "last_loss": round(float(np.mean(losses[-20:])), 4),
                      "tokens": tokens_seen, "seconds": round(train_s, 1),
                      "cpu_seconds": round(train_cpu, 1),
