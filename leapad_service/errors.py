@@ -38,12 +38,15 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     │   │   └── BundleExistsError                 api.cases: a bundle of that name was uploaded before
     │   ├── CaseRefError                          api.cases: a case reference outside the case roots
     │   ├── CaseSelectionError                    evaluation.cases: CASES selects nothing, ids collide
-    │   └── OutsideError                          sim.case_files: a case naming a file outside its folder
+    │   ├── OutsideError                          sim.case_files: a case naming a file outside its folder
+    │   └── OverlappingCasesError                 pipelines.unseen_place: a case both evaluated and driven
     ├── ModelError                                errors: base of the models' and training's errors
     │   ├── CheckpointError (ValueError)          learning.train: a checkpoint folder that cannot be loaded
+    │   ├── MissingModelError (ValueError)        pipelines.experiment_setup: an experiment needs a model
     │   ├── PromptBudgetError (ValueError)        learning.lm.prompt: prompt and scene overflow context
     │   ├── ReplyFormatError (ValueError)         chat_format.prompt: a reply off the output format
-    │   └── TrainingDiedError (RuntimeError)      pipelines.parallel_training: a training worker died
+    │   ├── TrainingDiedError (RuntimeError)      pipelines.parallel_training: a training worker died
+    │   └── TrainingSetError (ValueError)         pipelines.experiment_setup: the bank trains no model
     ├── NotFoundError                             errors: mixin of the "no such ..." errors (404)
     ├── PageError                                 dashboard.web: a dashboard request that cannot be served
     ├── RunError                                  errors: base of the errors of runs and their files

@@ -24,14 +24,12 @@ from typing import Any
 import numpy as np
 
 from leapad_service.config import Settings, with_overrides
-from leapad_service.evaluation.accumulate import town_of
 from leapad_service.evaluation.evaluate import EvalJob, evaluate_many
 from leapad_service.evaluation.experiments import copy_sample_subset
 from leapad_service.evaluation.results import ResultsStore
 from leapad_service.evaluation.runner import TaskOutput
-from leapad_service.jobs.queue import EmbeddedWorker, enqueue
-from leapad_service.jobs.store import JobStore
 from leapad_service.memory.bank import MemoryBank
+from leapad_service.pipelines.reflection_jobs import reflect_after_drive, tag_events
 from leapad_service.schemas import CaseResult, EndReason
 from leapad_service.sim.history import ReflectionEvent
 
@@ -136,17 +134,12 @@ def closed_loop(inputs: LoopInputs, progress: Callable[[str], None] = lambda _: 
 
 def _collector(sink: list[ReflectionEvent], run_id: str) -> Callable[[TaskOutput], None]:
     def collect(output: TaskOutput) -> None:
-        for ev in output.events:
-            ev.run_id, ev.town = run_id, town_of(ev.case)
-        sink.extend(output.events)
+        sink.extend(tag_events(output.events, run_id))
     return collect
 
 
 def reflect(events: list[ReflectionEvent], settings: Settings, bank: MemoryBank) -> int:
-    """Reflect on every failure event through the job queue (after the drive: an agent built late must not
-    retrieve corrections made meanwhile); returns the corrections stored."""
+    """Reflect on every failure event through the job queue, after the drive; returns the corrections stored."""
     before = bank.count()
-    with EmbeddedWorker(settings) as consumer:
-        enqueue(sorted(events, key=lambda e: e.sort_key), settings, bank)
-        consumer.drain(JobStore(bank))
+    reflect_after_drive(sorted(events, key=lambda e: e.sort_key), settings, bank)
     return bank.count() - before

@@ -4,9 +4,8 @@ the training-town memory must not hold."""
 from __future__ import annotations
 
 import pytest
-import typer
 
-from leapad_service.cli.adapt import _places
+from leapad_service.pipelines.unseen_place import OverlappingCasesError, place_cases
 
 
 def _case(path):
@@ -18,30 +17,30 @@ def _case(path):
 def test_memory_cases_may_not_be_evaluated(tmp_path):
     a = _case(tmp_path / "city" / "r1.sumocfg")
     _case(tmp_path / "city" / "r2.sumocfg")
-    with pytest.raises(typer.BadParameter, match="both evaluated and driven for memory"):
-        _places([str(a)], [str(tmp_path / "city")], None)
+    with pytest.raises(OverlappingCasesError, match="both evaluated and driven for memory"):
+        place_cases([str(a)], [str(tmp_path / "city")], None)
 
 
 def test_the_excluded_town_is_the_evaluated_cases_town(tmp_path):
     a = _case(tmp_path / "city" / "r1.sumocfg")
     b = _case(tmp_path / "city" / "r2.sumocfg")
-    selected, _, memory, town = _places([str(a)], [str(b)], None)
-    assert (selected, memory, town) == ([a.as_posix()], [b.as_posix()], "city")
+    place = place_cases([str(a)], [str(b)], None)
+    assert (place.cases, place.memory_cases, place.town) == ([a.as_posix()], [b.as_posix()], "city")
 
 
 def test_no_town_is_excluded_when_the_evaluated_cases_span_several(tmp_path):
     a = _case(tmp_path / "one" / "r1.sumocfg")
     b = _case(tmp_path / "two" / "r1.sumocfg")
     m = _case(tmp_path / "one" / "r2.sumocfg")
-    assert _places([str(a), str(b)], [str(m)], None)[3] is None
-    assert _places([str(a), str(b)], [str(m)], "one")[3] == "one"
+    assert place_cases([str(a), str(b)], [str(m)], None).town is None
+    assert place_cases([str(a), str(b)], [str(m)], "one").town == "one"
 
 
 def test_the_defaults_are_the_test_towns_short_and_long_routes():
-    selected, _, memory, town = _places(None, None, None)
-    assert town == "grid_signals"
-    assert selected and all("/short/" in c for c in selected)
-    assert memory and all("/long/" in c for c in memory)
+    place = place_cases(None, None, None)
+    assert place.town == "grid_signals"
+    assert place.cases and all("/short/" in c for c in place.cases)
+    assert place.memory_cases and all("/long/" in c for c in place.memory_cases)
 
 
 def test_without_reflection_there_is_no_row_c():
