@@ -2,9 +2,9 @@
 
 ``getJunctionFoes`` misses conflicts at internal junctions (a left turn's second half against oncoming
 traffic). Here the ego's internal lanes ahead are matched against each nearby vehicle's own next internal
-lanes with SUMO's foe relation (``lane.getInternalFoes``), and links that join the same lane are matched
-whatever that relation says; the conflict point is where the two centre lines cross, or the end of both
-lanes where they merge onto the same lane.
+lanes with SUMO's foe relation (``lane.getInternalFoes``); links that join the same lane, and links whose
+centre lines cross, are matched whatever that relation says; the conflict point is where the two centre lines
+cross, or the end of both lanes where they merge onto the same lane.
 """
 
 from __future__ import annotations
@@ -59,9 +59,12 @@ def topology_foes(
                 # Two links onto the same lane always meet where they join it, even where SUMO's foe matrix
                 # leaves them apart (two U-turns from neighbouring lanes onto one lane): their last parts merge.
                 joins = merge and lanes.next_lane(e_lane) == lanes.next_lane(f_lane)
-                if f_lane not in foes and not joins:
-                    continue
                 hit = lanes.crossing_point(e_lane, f_lane)
+                # A link whose centre line crosses the ego's is a conflict even where SUMO's foe matrix leaves
+                # them apart: the matrix is derived from the connections' directions, and joined clusters of
+                # imported networks hold bicycle links drawn across car links that it does not pair.
+                if f_lane not in foes and not joins and hit is None:
+                    continue
                 if hit is None:
                     if not merge:
                         continue

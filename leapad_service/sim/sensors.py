@@ -25,6 +25,7 @@ from leapad_service.schemas import (
 from leapad_service.sim.conflicts import topology_foes
 from leapad_service.sim.geometry import ONCOMING_HEADING, relative_angle
 from leapad_service.sim.lanes import LaneCache
+from leapad_service.sim.path_overlap import STANDING_SPEED, PathLine, standing_in_path
 from leapad_service.sim.sumo_api import libsumo
 from leapad_service.sim.sumo_ids import STOP_STATES, edge_of, is_internal
 
@@ -290,6 +291,7 @@ class Sensors:
                 signals=signals, next_edge=next_edge,
             ))
         self._partial_leader(objects, reach)
+        self._standing_in_path(objects, offsets, reach)
         foes = self._junction_foes(set(positions), links_by_lane, reach)
         foes += self._topology_foes(objects, positions, offsets, links_by_lane, {f.foe_id for f in foes})
         lights = [
@@ -319,6 +321,21 @@ class Sensors:
                 ego_angle = libsumo.vehicle.getAngle(self.ego)
                 obj.against_lane = abs(relative_angle(obj.angle, ego_angle)) > ONCOMING_HEADING
                 return
+
+    def _standing_in_path(self, objects: list[PerceivedObject], offsets: dict[str, float], reach: float) -> None:
+        """A slow vehicle off the path's lanes whose footprint overlaps the path: measure it along the path, as
+        a leader (it stopped after its link crossed the ego's, on a lane drawn over the ego's)."""
+        slow = [o for o in objects if o.route_distance is None and o.category is not ObjectCategory.PEDESTRIAN
+                and o.speed < STANDING_SPEED]
+        if not slow:
+            return
+        path = PathLine([(self.lanes.shape(lane), start) for lane, start in sorted(offsets.items(),
+                                                                                   key=lambda item: item[1])], reach)
+        half_width = libsumo.vehicle.getWidth(self.ego) / 2.0
+        for obj in slow:
+            found = standing_in_path(path, (obj.x, obj.y), obj.angle, obj.length, obj.width, obj.speed, half_width)
+            if found is not None:
+                obj.route_distance, obj.against_lane = found[0] + obj.length, found[1]
 
     def _vclass(self) -> str:
         if self._ego_class is None:

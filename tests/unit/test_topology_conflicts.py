@@ -52,3 +52,16 @@ def test_links_joining_the_same_lane_merge_even_without_sumo_foes():
 
 def test_a_link_onto_another_lane_is_no_conflict_without_sumo_foes():
     assert topology_foes([(car(":j_9_0"), 1.0)], [(":j_2_0", 10.0, "M"), (":j_4_0", 16.0, "M")], Lanes(), 50.0) == []
+
+
+class CrossedLanes(Lanes):
+    """The same table, but the other link's centre line is drawn across the ego's first part, 4 m into it."""
+
+    def crossing_point(self, a, b):
+        return (4.0, 3.0) if {a, b} == {":j_2_0", ":j_9_0"} else None
+
+
+def test_a_link_drawn_across_the_path_is_a_conflict_without_sumo_foes():
+    [foe] = topology_foes([(car(":j_9_0"), 1.0)], [(":j_2_0", 10.0, "M"), (":j_4_0", 16.0, "M")], CrossedLanes(), 50.0)
+    assert not foe.merge and foe.ego_lane == ":j_2_0" and foe.foe_lane == ":j_9_0"
+    assert foe.ego_distance == 10.0 + 4.0 - 2.0 and foe.foe_distance == -1.0 + 3.0 - 2.0
