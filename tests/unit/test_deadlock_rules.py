@@ -9,7 +9,7 @@ from leapad_service.config import RulesSettings
 from leapad_service.decision.analytic.bounds import Bound, Kinematics
 from leapad_service.decision.analytic.deadlock import RELEASED, release
 from leapad_service.decision.analytic.rules import RuleReasoner
-from leapad_service.schemas import JunctionFoe, MetaAction, RouteContext
+from leapad_service.schemas import JunctionFoe, MetaAction, PerceivedLight, RouteContext
 
 
 def decide(scene):
@@ -45,6 +45,16 @@ def test_an_oncoming_car_in_the_ego_lane_is_left_to_the_free_lane_beside_at_once
     assert decide(oncoming(50.0, junction_distance=80.0)).action is MetaAction.STOP
     inside = decide(oncoming(50.0, lanes_right=1, in_junction=True, junction_exit=10.0))
     assert inside.action not in (MetaAction.LCR, MetaAction.LCL)
+
+
+def test_a_lane_change_past_an_oncoming_car_waits_for_a_red_light_that_stops_the_ego_too():
+    car = obj("o", 50.0, lane="e_0", angle=270.0, speed=7.7)
+    route = RouteContext(future_lanes=["f_0"], lanes_right=1, junction_distance=1.5)
+    at_green = decide(describe(car, route=route, speed=0.0))
+    assert at_green.action is MetaAction.LCR
+    # standing at the stop line of a red light: the lane change would keep the ego rolling over it
+    at_red = decide(describe(car, route=route, speed=0.0, lights=[PerceivedLight(id="tl", state="r", distance=1.5)]))
+    assert at_red.action is MetaAction.STOP and "change to the right lane" not in at_red.reasoning
 
 
 def alongside(foe_speed, waiting, ego_link="G", foe_link=""):

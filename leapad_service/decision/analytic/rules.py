@@ -31,6 +31,7 @@ from leapad_service.schemas import CriticalObject, Decision, MetaAction, ObjectC
 #: avoids DC/AC chatter.
 LOW_SPEED = 3.0  # [m/s]
 HARD_SLACK = 0.2  # [m/s]
+STOP_BELOW = 0.5  #: a hard bound under this stops the ego [m/s]
 
 
 class RuleReasoner:
@@ -87,7 +88,7 @@ class RuleReasoner:
         """The meta-action for the tightest bound."""
         binding = min(bounds, key=lambda b: (b.speed, not b.hard))
         hard = min((b.speed for b in bounds if b.hard), default=math.inf)
-        if hard < 0.5 or speed - hard > 2.0:
+        if hard < STOP_BELOW or speed - hard > 2.0:
             return MetaAction.STOP, binding
         desired = binding.speed
         if binding.hard and speed < LOW_SPEED and target > desired + HARD_SLACK:
@@ -103,7 +104,10 @@ class RuleReasoner:
         ego = scene.ego
         bounds = self.bounds(scene)
         action, binding = self.choose(bounds, ego.speed, ego.target_speed)
-        if action is MetaAction.STOP:
+        # A lane change passes the one road user that holds the ego: where another hard bound (a red light, a
+        # second leader) would stop it as well, it stops for that first, as the lane change keeps its speed.
+        others = min((b.speed for b in bounds if b.hard and b.object_id != binding.object_id), default=math.inf)
+        if action is MetaAction.STOP and others >= STOP_BELOW:
             passing = pass_standing(self.kinematics, scene, binding)
             if passing is not None:
                 action, binding = passing
