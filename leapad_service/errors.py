@@ -42,7 +42,7 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     │   └── OverlappingCasesError                 pipelines.unseen_place: a case both evaluated and driven
     ├── ModelError                                errors: base of the models' and training's errors
     │   ├── CheckpointError (ValueError)          learning.train: a checkpoint folder that cannot be loaded
-    │   ├── MissingModelError (ValueError)        pipelines.experiment_setup: an experiment needs a model
+    │   ├── MissingModelError (ValueError)        pipelines.experiment_setup: an experiment has no model
     │   ├── PromptBudgetError (ValueError)        learning.lm.prompt: prompt and scene overflow context
     │   ├── ReplyFormatError (ValueError)         chat_format.prompt: a reply off the output format
     │   ├── TrainingDiedError (RuntimeError)      pipelines.parallel_training: a training worker died

@@ -14,7 +14,7 @@ from leapad_service.api.cases import CaseRoots
 from leapad_service.api.deps import ApiState
 from leapad_service.api.docs import add_docs
 from leapad_service.api.errors import add_error_handlers
-from leapad_service.api.routes import cases, health, jobs, memory, runs
+from leapad_service.api.routes import cases, experiments, health, jobs, memory, runs
 from leapad_service.api.runs import RunsService
 from leapad_service.api.security import SecurityHeaders, validation_error
 from leapad_service.config import Settings
@@ -55,7 +55,7 @@ def create_app(settings: Settings) -> FastAPI:
         app.add_middleware(ProxyHeadersMiddleware, trusted_hosts=cfg.trusted_proxies)
     app.add_exception_handler(RequestValidationError, validation_error)
     add_error_handlers(app)  # the project errors a route lets through: 404, 409, 422 with their message
-    for part in (health, runs, memory, jobs):
+    for part in (health, runs, experiments, memory, jobs):
         app.include_router(part.router)
     app.include_router(cases.router, max_body_size=cfg.max_upload_bytes)
     add_docs(app)

@@ -18,6 +18,7 @@ from leapad_service.api.runs import RunFilesError
 from leapad_service.chat_format.records import ImportFormatError
 from leapad_service.errors import LeapadError, NotFoundError
 from leapad_service.memory.filters import FilterError
+from leapad_service.pipelines.experiment_setup import MissingModelError
 from leapad_service.sim.case import CaseError
 
 #: what is shown of an import's error: the line it names and why, never the whole (maybe huge) line
@@ -30,6 +31,7 @@ STATUS: list[tuple[type[LeapadError], int, Callable[[LeapadError], str]]] = [
     (BundleExistsError, 409, str),      # ... but a bundle of that name exists
     (RunFilesError, 409, str),          # a run's results or frame log is damaged
     (FilterError, 422, str),            # a query parameter that makes no filter
+    (MissingModelError, 422, str),      # an experiment, and the server has no System I model
     (ImportFormatError, 422, lambda exc: f"nothing imported: {str(exc)[:MAX_IMPORT_ECHO]}"),
 ]
 

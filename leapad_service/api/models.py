@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, model_validator
 
 from leapad_service.schemas import MetaAction, SampleSource
 
@@ -43,8 +43,47 @@ class RunRequest(BaseModel):
     workers: int = Field(1, ge=1, le=64)
 
 
+#: a confidence threshold of the gate
+Threshold = Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)]
+#: the gate sweep's thresholds when a request names none (those of `leapad experiment gate`)
+DEFAULT_THRESHOLDS = [0.0, 0.4, 0.5, 0.6, 0.7, 0.8]
+
+
+class ExperimentRequest(BaseModel):
+    """Start an experiment as a run over cases inside the configured case roots: ``loop`` (System I alone,
+    after reflecting on its failures, then gated; `leapad experiment loop`) or ``gate`` (DS against escalation
+    rate over confidence thresholds; `leapad experiment gate`).
+
+    System I's model is the server's own (LEAPAD_HEURISTIC__MODEL), as is the memory bank (the loop works on a
+    copy of it). Nothing here reaches the command line as an option: every field is validated and written by
+    the server into an option of its own choosing, and the cases become resolved paths after ``--``.
+    """
+
+    model_config = {"extra": "forbid"}
+
+    experiment: Literal["loop", "gate"] = "loop"
+    cases: list[CaseRef] = Field(min_length=1, max_length=1000)
+    agent: Literal["heuristic", "heuristic-lm"] = Field("heuristic", description="System I")
+    seeds: int = Field(3, ge=1, le=20, description="SUMO seeds 1..N per round (loop) or per threshold (gate)")
+    workers: int = Field(1, ge=1, le=64)
+    thresholds: list[Threshold] | None = Field(None, min_length=1, max_length=20, description=(
+        "gate only: the confidence thresholds (default 0, 0.4, 0.5, 0.6, 0.7, 0.8)"))
+
+    @model_validator(mode="after")
+    def _thresholds_for_the_gate(self) -> ExperimentRequest:
+        if self.thresholds is not None and self.experiment != "gate":
+            raise ValueError("thresholds belong to the gate experiment")
+        return self
+
+    def conditions(self) -> int:
+        """The runs over every case and seed the experiment makes: its three rounds, or System I alone and
+        gated at each threshold."""
+        return 3 if self.experiment == "loop" else 1 + len(self.thresholds or DEFAULT_THRESHOLDS)
+
+
 class RunInfo(BaseModel):
-    """A run's state and progress."""
+    """A run's state and progress (an experiment's ``kind`` is its name, ``done`` counts its episodes over every
+    round and seed, and its ``summary`` is the experiment's summary once it is written)."""
 
     id: str
     kind: str

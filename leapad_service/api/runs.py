@@ -1,4 +1,5 @@
-"""Runs started through the API: `leapad eval`/`accumulate` processes whose state lives in the bank's database.
+"""Runs started through the API: `leapad eval`/`accumulate` processes and experiments (`leapad experiment
+loop|gate`, ``api.experiment_runs``), whose state lives in the bank's database.
 
 Each run is its own process group (``start_new_session``), so stopping it reaches its SUMO workers too. The
 ``api_runs`` table keeps kind, agent, cases, pid and status, so an API that restarts still knows its runs: on
@@ -24,12 +25,15 @@ from pathlib import Path
 
 from sqlalchemy import func, select
 
-from leapad_service.api.models import RunInfo, RunRequest
+from leapad_service.api.experiment_runs import EXPERIMENTS, experiment_command, experiment_progress
+from leapad_service.api.models import ExperimentRequest, RunInfo, RunRequest
 from leapad_service.config import Settings
 from leapad_service.errors import NotFoundError, RunError
+from leapad_service.evaluation.cases import expand_cases
 from leapad_service.evaluation.results import FramesFileError, ResultsFileError, read_frames, read_run
 from leapad_service.memory.db import BankDatabase, absolute_url
 from leapad_service.memory.models import RunRow
+from leapad_service.pipelines.experiment_setup import MissingModelError
 
 log = logging.getLogger(__name__)
 
@@ -40,6 +44,13 @@ class RunNotFoundError(RunError, NotFoundError, KeyError):
 
 class RunFilesError(RunError, ValueError):
     """A run's results or frame log is damaged; the message says which file and what is wrong."""
+
+
+def _absolute_if_here(value: str | None) -> str | None:
+    """A relative path that names something here, made absolute; anything else (a model on a hub) as it is."""
+    if value and not Path(value).is_absolute() and Path(value).exists():
+        return str(Path(value).resolve())
+    return value
 
 
 def run_environment(settings: Settings, environ: dict[str, str] | None = None) -> dict[str, str]:
@@ -56,8 +67,8 @@ def run_environment(settings: Settings, environ: dict[str, str] | None = None) -
              "LEAPAD_REFLECTION__QUEUE_PATH": settings.reflection.queue_path,
              "LEAPAD_ANALYTIC__LLM__CACHE_DIR": settings.analytic.llm.cache_dir}
     for name, value in paths.items():
-        if value and not Path(value).is_absolute() and Path(value).exists():
-            env[name] = str(Path(value).resolve())
+        if (absolute := _absolute_if_here(value)) != value:
+            env[name] = str(absolute)
     return env
 
 
@@ -106,6 +117,7 @@ class RunsService:
         self.dir.mkdir(parents=True, exist_ok=True)
         self.env = run_environment(settings)
         self.memory_url = self.env["LEAPAD_MEMORY__URL"]
+        self.model = _absolute_if_here(settings.heuristic.model)  #: System I of the experiments it starts
         self.stop_grace_s = stop_grace_s
         self.host = socket.gethostname()
         self._procs: dict[str, subprocess.Popen] = {}
@@ -125,17 +137,32 @@ class RunsService:
     def start(self, req: RunRequest, cases: list[Path]) -> RunInfo:
         """Start a run over resolved case paths."""
         run_id = uuid.uuid4().hex[:12]
+        agent = req.agent if req.kind == "eval" else "analytic"
+        return self._launch(run_id, self.command(run_id, req, cases), req.kind, agent, cases, len(cases))
+
+    def start_experiment(self, req: ExperimentRequest, cases: list[Path]) -> RunInfo:
+        """Start an experiment over resolved case paths with the server's System I model (:attr:`model`);
+        :class:`MissingModelError` when the server has none."""
+        if not self.model:
+            raise MissingModelError("an experiment drives the server's System I model, and it has none: start the "
+                                    "API with LEAPAD_HEURISTIC__MODEL (a checkpoint or model folder)")
+        run_id = uuid.uuid4().hex[:12]
+        cmd = experiment_command(self.dir / run_id, req, self.model, self.memory_url, cases)
+        episodes = len(expand_cases([str(c) for c in cases])) * req.seeds * req.conditions()  # folders by their cases
+        return self._launch(run_id, cmd, req.experiment, req.agent, cases, episodes)
+
+    def _launch(self, run_id: str, cmd: list[str], kind: str, agent: str, cases: list[Path], total: int) -> RunInfo:
+        """Start ``cmd`` in its own process group, working in the run's folder, and record it."""
         out = self.dir / run_id
         out.mkdir(parents=True)
-        agent = req.agent if req.kind == "eval" else "analytic"
         with (out / "run.log").open("wb") as log_file:  # the child keeps its own descriptor
-            proc = subprocess.Popen(self.command(run_id, req, cases), stdout=log_file, stderr=subprocess.STDOUT,
-                                    stdin=subprocess.DEVNULL, start_new_session=True, cwd=out, env=self.env)
+            proc = subprocess.Popen(cmd, stdout=log_file, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                    start_new_session=True, cwd=out, env=self.env)
         self._procs[run_id] = proc
         with self.db.session() as s:
-            s.add(RunRow(id=run_id, kind=req.kind, agent=agent, status="running", total=len(cases),
+            s.add(RunRow(id=run_id, kind=kind, agent=agent, status="running", total=total,
                          cases=[str(c) for c in cases], pid=proc.pid, host=self.host))
-        log.info("run %s started: %s over %d cases (pid %d)", run_id, req.kind, len(cases), proc.pid)
+        log.info("run %s started: %s over %d cases (pid %d)", run_id, kind, len(cases), proc.pid)
         return self.info(run_id)
 
     def _row(self, run_id: str) -> RunRow:
@@ -170,7 +197,9 @@ class RunsService:
         except FramesFileError as exc:
             raise RunFilesError(f"run {run_id}: {self._shown(run_id, exc)}") from exc
 
-    def _progress(self, run_id: str) -> tuple[int, dict | None, str | None]:
+    def _progress(self, run_id: str, kind: str) -> tuple[int, dict | None, str | None]:
+        if kind in EXPERIMENTS:
+            return experiment_progress(self.dir / run_id)
         try:
             doc = read_run(self.dir / run_id)
         except ResultsFileError as exc:
@@ -194,7 +223,7 @@ class RunsService:
             return self._row(row.id)
         if row.host != self.host or (row.pid and _is_our_process(row.pid, self.dir / row.id)):
             return row  # alive (or on another host): still running
-        done, _, _ = self._progress(row.id)
+        done, _, _ = self._progress(row.id, row.kind)
         status = "finished" if done >= row.total else "failed"
         self._set(row.id, status=status, note="ended while the API was not watching it")
         return self._row(row.id)
@@ -202,7 +231,7 @@ class RunsService:
     def info(self, run_id: str) -> RunInfo:
         """A run's state and progress; :class:`RunNotFoundError` if unknown."""
         row = self._settle(self._row(run_id))
-        done, summary, damaged = self._progress(run_id)
+        done, summary, damaged = self._progress(run_id, row.kind)
         return RunInfo(id=row.id, kind=row.kind, agent=row.agent, status=row.status, done=done, total=row.total,
                        summary=summary, note=row.note, damaged=damaged)
 
