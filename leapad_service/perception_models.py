@@ -53,6 +53,10 @@ class PerceivedObject(BaseModel):
     )
     signals: int = Field(0, ge=0, description="SUMO signal bits, read for vehicles beside the ego: 1 right, 2 left blinker")
     next_edge: str = Field("", description="pedestrians on a walking area: the edge they walk onto next")
+    follows_ego: bool = Field(
+        False, description="a vehicle whose path meets the ego's and whose leader in SUMO is the ego: it waits "
+                           "behind the ego, wherever their lanes join"
+    )
 
 
 class PerceivedLight(BaseModel):

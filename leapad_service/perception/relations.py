@@ -128,7 +128,9 @@ class RelationFinder:
             ego_distance=foe.ego_distance, ego_exit=foe.ego_exit,
             other_distance=foe.foe_distance, other_exit=foe.foe_exit,
             ego_time=time_at(foe.ego_distance, self.ego.speed), other_time=time_at(foe.foe_distance, obj.speed),
-            right_of_way=junction_right_of_way(foe), ego_link=foe.ego_link, other_link=foe.foe_link,
+            # one that follows the ego in SUMO waits behind it: the ego goes first, whatever the links say
+            right_of_way=RightOfWay.EGO if obj.follows_ego else junction_right_of_way(foe),
+            ego_link=foe.ego_link, other_link=foe.foe_link,
         )
         return (PathRelation.MERGING if foe.merge else PathRelation.CROSSING), conflict
 

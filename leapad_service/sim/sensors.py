@@ -294,6 +294,7 @@ class Sensors:
         self._standing_in_path(objects, offsets, reach)
         foes = self._junction_foes(set(positions), links_by_lane, reach)
         foes += self._topology_foes(objects, positions, offsets, links_by_lane, {f.foe_id for f in foes})
+        self._mark_followers(objects, {f.foe_id for f in foes}, reach)
         lights = [
             PerceivedLight(id=tls_id, state=state, distance=dist)
             for tls_id, _, dist, state in v.getNextTLS(self.ego) if dist <= reach
@@ -321,6 +322,14 @@ class Sensors:
                 ego_angle = libsumo.vehicle.getAngle(self.ego)
                 obj.against_lane = abs(relative_angle(obj.angle, ego_angle)) > ONCOMING_HEADING
                 return
+
+    def _mark_followers(self, objects: list[PerceivedObject], foe_ids: set[str], reach: float) -> None:
+        """The junction foes whose leader, in SUMO's own car following, is the ego: the ego stands or drives in
+        their way, so they wait behind it whatever the junction's priorities say."""
+        for obj in objects:
+            if obj.id in foe_ids:
+                found = libsumo.vehicle.getLeader(obj.id, reach)
+                obj.follows_ego = bool(found) and found[0] == self.ego
 
     def _standing_in_path(self, objects: list[PerceivedObject], offsets: dict[str, float], reach: float) -> None:
         """A slow vehicle off the path's lanes whose footprint overlaps the path: measure it along the path, as

@@ -70,6 +70,15 @@ def test_junction_foes_become_crossing_or_merging_conflicts_with_both_times():
     assert standing.other_time is None
 
 
+def test_a_foe_that_follows_the_ego_in_sumo_gives_the_ego_the_right_of_way():
+    # both links minor at a merge: by the links the ego yields, but the car waits behind the ego
+    perception = Perception(junction_foes=[foe(merge=True, ego_link="m", foe_link="m", foe_yields=True)])
+    led = RelationFinder(perception, EGO).relate(vehicle(follows_ego=True), still())[1]
+    assert led.right_of_way is RightOfWay.EGO
+    free = RelationFinder(perception, EGO).relate(vehicle(), still())[1]
+    assert free.right_of_way is not RightOfWay.EGO
+
+
 @pytest.mark.parametrize("ego_link,foe_link,ego_yields,foe_yields,expected", [
     ("G", "r", True, False, RightOfWay.EGO),  # the foe has red: signals beat the junction logic
     ("r", "G", False, True, RightOfWay.OTHER),
