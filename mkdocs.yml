@@ -56,3 +56,4 @@ nav:
       - The closed loop on the real networks: results/loop-realworld.md
       - "The gate's doubt": results/gate-doubt.md
       - System I behind the gate on the real networks: results/gate-realworld.md
+      - "The SSM device's cost": results/ssm-overhead.md

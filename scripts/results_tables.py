@@ -20,7 +20,7 @@ fallbacks, escalations to System II) and the run's agent and SUMO seed from its 
 
 A ``results-file`` names a file a run wrote inside such a data folder: a Markdown report (the demo's
 ``summary.md``) is included as it is, a JSON object of numbers (the demo's ``timings.json``) becomes a
-two-column table.
+two-column table, and a JSON list of flat records (a benchmark's ``--json``) a table with a row per record.
 
     .venv/bin/python scripts/results_tables.py            # rewrite every docs/results/*.md
     .venv/bin/python scripts/results_tables.py --check    # exit 1 if a page differs from what it would write
@@ -144,11 +144,36 @@ def render_file(path: Path) -> str:
         return f"{head}\n\n{path.read_text(encoding='utf-8').strip()}\n"
     if path.suffix == ".json":
         data = json.loads(path.read_text(encoding="utf-8"))
+        if isinstance(data, list):
+            return "\n".join([head, "", *_records_table(path, data)]) + "\n"
         if not isinstance(data, dict) or not all(isinstance(v, int | float) for v in data.values()):
-            raise ResultsDataError(f"{path} is not a JSON object of numbers")
+            raise ResultsDataError(f"{path} is not a JSON object of numbers nor a list of flat records")
         rows = [f"| {key} | {value:g} |" for key, value in data.items()]
         return "\n".join([head, "", f"| {path.stem} | value |", "|---|---:|", *rows]) + "\n"
     raise ResultsDataError(f"{path}: only .md and .json results files can be included")
+
+
+def _cell(value: object) -> str:
+    if isinstance(value, bool) or value is None:
+        return "-" if value is None else str(value).lower()
+    if isinstance(value, int | float):
+        return f"{value:g}"
+    return str(value).replace("|", "\\|")
+
+
+def _records_table(path: Path, records: list) -> list[str]:
+    """A list of flat JSON objects (a benchmark's ``--json``) as one row each, the columns in first-seen order."""
+    if not records or not all(isinstance(r, dict) for r in records):
+        raise ResultsDataError(f"{path} is not a JSON object of numbers nor a list of flat records")
+    columns: list[str] = []
+    for record in records:
+        for key, value in record.items():
+            if isinstance(value, dict | list):
+                raise ResultsDataError(f"{path}: the field {key!r} is not a number, a string or a flag")
+            if key not in columns:
+                columns.append(key)
+    rows = ["| " + " | ".join(_cell(r.get(c)) for c in columns) + " |" for r in records]
+    return ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns), *rows]
 
 
 def render_block(kind: str, path: Path) -> str:

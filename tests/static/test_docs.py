@@ -148,6 +148,12 @@ def test_the_results_generator_renders_a_run_folder_and_names_missing_data(tmp_p
     assert tables.render_file(data / "timings.json").endswith("| timings | value |\n|---|---:|\n| drive | 12.5 |\n"
                                                               "| total | 30 |\n")
     assert tables.render_file(data / "summary.md").endswith("\n\n| agent | DS |\n|---|---:|\n| sumo | 100.0 |\n")
+    (data / "bench.json").write_text('[{"case": "a|b", "wall_s": 4.21, "same": true}, {"case": "c", "extra": 1}]')
+    assert tables.render_file(data / "bench.json").endswith(
+        "| case | wall_s | same | extra |\n|---|---|---|---|\n| a\\|b | 4.21 | true | - |\n| c | - | - | 1 |\n")
+    (data / "nested.json").write_text('[{"case": "a", "runs": [1, 2]}]')
+    with pytest.raises(tables.ResultsDataError, match="'runs' is not a number"):
+        tables.render_file(data / "nested.json")
     with pytest.raises(tables.ResultsDataError, match="does not exist"):
         tables.render_file(data / "nothing.md")
 
