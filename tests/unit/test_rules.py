@@ -17,6 +17,7 @@ from leapad_service.schemas import (
     PathRelation,
     PerceivedLight,
     PerceivedStopSign,
+    RightOfWay,
     RouteContext,
 )
 
@@ -103,11 +104,24 @@ def test_pedestrians_walking_into_the_path_on_the_crossing_are_given_way():
     assert decide(ped(lateral=-3.0, angle=180.0)).action is MetaAction.AC  # walking away from it
 
 
-def test_pedestrians_standing_beside_the_path_are_passed_slowly_not_waited_for():
+def test_pedestrians_waiting_at_a_zebra_are_given_way_and_crept_past_only_after_the_patience():
+    d = decide(ped(lateral=2.5, speed=0.0))  # the ego's link over the crossing is minor: theirs to cross
+    assert d.action in (MetaAction.DC, MetaAction.STOP) and "where they have the right of way: give way" in d.reasoning
+    at_line = ped(lateral=2.5, speed=0.0, ego_speed=0.0, at_line=True)
+    assert decide(at_line).action is MetaAction.STOP
+    waited = decide(ped(lateral=2.5, speed=0.0, ego_speed=0.0, waiting=9.0, at_line=True))
+    assert waited.action is MetaAction.AC and "creep past" in waited.reasoning
+
+
+def test_pedestrians_standing_beside_the_path_at_a_signal_are_passed_slowly_not_waited_for():
     beside = ped(lateral=2.5, speed=0.0)
+    beside.objects[0].conflict.ego_link = "G"  # their red: they wait for their own green
+    beside.objects[0].conflict.right_of_way = RightOfWay.EGO
     d = decide(beside)
     assert d.action is not MetaAction.STOP and "pass slowly" in d.reasoning
     fast = ped(lateral=2.5, speed=0.0, ego_speed=7.0)
+    fast.objects[0].conflict.ego_link = "G"
+    fast.objects[0].conflict.right_of_way = RightOfWay.EGO
     fast.ego.target_speed = 7.0
     assert decide(fast).action is MetaAction.DC
 

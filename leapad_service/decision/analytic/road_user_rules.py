@@ -5,9 +5,17 @@ from __future__ import annotations
 from leapad_service.decision.analytic.bounds import CLEAR_OF_PATH_M, MOVING, STANDING, Bound, Kinematics, who
 from leapad_service.decision.analytic.vehicle_rules import predicted_bounds
 from leapad_service.perception.relations import CORRIDOR_MARGIN_M
-from leapad_service.schemas import ConflictKind, CriticalObject, Motion, PathRelation, SceneDescription
+from leapad_service.schemas import (
+    ConflictKind,
+    CriticalObject,
+    Motion,
+    PathRelation,
+    RightOfWay,
+    SceneDescription,
+)
 
 PASS_BESIDE = 4.0  #: [m/s] passing speed beside pedestrians who stand or wait next to the path
+UNSIGNALISED_MINOR = "m"  #: SUMO's state of a link that yields without a signal (over a zebra crossing)
 
 
 def pedestrian_bounds(k: Kinematics, obj: CriticalObject, scene: SceneDescription) -> list[Bound]:
@@ -37,6 +45,17 @@ def pedestrian_bounds(k: Kinematics, obj: CriticalObject, scene: SceneDescriptio
                                    f"at most {speed:.1f} m/s", obj.id,
                       waitable=in_path and obj.speed < MOVING
                       and c.other_distance + CORRIDOR_MARGIN_M >= CLEAR_OF_PATH_M)]
+    if (obj.motion is Motion.STOPPED and c.right_of_way is RightOfWay.OTHER and c.ego_link == UNSIGNALISED_MINOR
+            and c.ego_distance > 0.0):
+        # An unsignalised crossing SUMO's junction model gives them (a zebra: the ego's link is minor):
+        # standing at its edge with their walk leading over it, they may step on at any moment, and from a
+        # passing speed the ego could not stop in the second that takes. (At a signal, a pedestrian standing
+        # at the kerb waits for their own green: passed slowly, below.) Give way as to someone walking onto
+        # it; the deadlock rule creeps past after patience_s if they keep standing, clear of the footprint.
+        speed = k.stop_before(scene, c)
+        return [Bound(speed, True, f"{who(obj)} waits {c.other_distance:.1f} m from the crossing "
+                                   f"{c.ego_distance:.1f} m ahead, where they have the right of way: give way, "
+                                   f"at most {speed:.1f} m/s", obj.id, waitable=True)]
     if obj.motion is Motion.STOPPED and c.ego_distance < 20.0:
         return [Bound(PASS_BESIDE, False, f"{who(obj)} stands {c.other_distance:.1f} m beside my path at the "
                                           f"crossing: pass slowly, at most {PASS_BESIDE:.1f} m/s", obj.id)]
