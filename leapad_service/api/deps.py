@@ -31,7 +31,8 @@ class ApiState:
 
 def get_state(request: Request) -> ApiState:
     """The app's state."""
-    return request.app.state.leapad
+    state: ApiState = request.app.state.leapad  # Starlette's State holds Any; create_app put an ApiState there
+    return state
 
 
 StateDep = Annotated[ApiState, Depends(get_state)]

@@ -8,7 +8,7 @@ already: 409, any other bundle error: 422). A project error not listed stays a 5
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Awaitable, Callable
 
 from fastapi import FastAPI, Request
 from fastapi.responses import JSONResponse
@@ -36,7 +36,11 @@ STATUS: list[tuple[type[LeapadError], int, Callable[[LeapadError], str]]] = [
 ]
 
 
-def _handler(status: int, detail: Callable[[LeapadError], str]):
+#: what Starlette calls for an error it hands to a handler
+Handler = Callable[[Request, Exception], Awaitable[JSONResponse]]
+
+
+def _handler(status: int, detail: Callable[[LeapadError], str]) -> Handler:
     async def handle(_request: Request, exc: Exception) -> JSONResponse:
         assert isinstance(exc, LeapadError)
         return JSONResponse({"detail": detail(exc)}, status_code=status)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
+from typing import Any
 
 from leapad_service.api.models import DEFAULT_THRESHOLDS, ExperimentRequest
 from leapad_service.evaluation.results import ResultsFileError, read_run
@@ -29,7 +30,7 @@ def experiment_command(out: Path, req: ExperimentRequest, model: str, memory_url
     return [*cmd, "--", *map(str, cases)]
 
 
-def experiment_progress(out: Path) -> tuple[int, dict | None, str | None]:
+def experiment_progress(out: Path) -> tuple[int, dict[str, Any] | None, str | None]:
     """Episodes scored over every round and seed, the experiment's summary once written, and what is damaged
     (a results file or the summary), if anything."""
     done = 0

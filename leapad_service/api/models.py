@@ -91,7 +91,7 @@ class RunInfo(BaseModel):
     status: RunStatus
     done: int
     total: int
-    summary: dict | None = None
+    summary: dict[str, Any] | None = None
     note: str | None = None
     damaged: str | None = Field(None, description="what is wrong with the run's results file, if it is damaged")
 

@@ -22,6 +22,7 @@ import sys
 import time
 import uuid
 from pathlib import Path
+from typing import Any
 
 from sqlalchemy import func, select
 
@@ -120,7 +121,7 @@ class RunsService:
         self.model = _absolute_if_here(settings.heuristic.model)  #: System I of the experiments it starts
         self.stop_grace_s = stop_grace_s
         self.host = socket.gethostname()
-        self._procs: dict[str, subprocess.Popen] = {}
+        self._procs: dict[str, subprocess.Popen[bytes]] = {}
 
     def command(self, run_id: str, req: RunRequest, cases: list[Path]) -> list[str]:
         """The command line of a run: options from the server's own values, then ``--`` and the case paths."""
@@ -172,7 +173,7 @@ class RunsService:
             raise RunNotFoundError(f"no run {run_id}")
         return row
 
-    def _set(self, run_id: str, **values) -> None:
+    def _set(self, run_id: str, **values: object) -> None:
         with self.db.session() as s:
             row = s.get(RunRow, run_id)
             for key, value in values.items():
@@ -182,7 +183,7 @@ class RunsService:
         # the run's own files by their names, not by where the server keeps them
         return str(exc).replace(f"{self.dir / run_id}/", "").replace(str(self.dir), "runs")
 
-    def results(self, run_id: str) -> list[dict]:
+    def results(self, run_id: str) -> list[dict[str, Any]]:
         """The run's per-case results as JSON (none yet: empty); :class:`RunFilesError` when damaged."""
         try:
             doc = read_run(self.dir / run_id)
@@ -190,14 +191,14 @@ class RunsService:
             raise RunFilesError(f"run {run_id}: its results are damaged: {self._shown(run_id, exc)}") from exc
         return [c.model_dump(mode="json", by_alias=True) for c in doc.cases] if doc else []
 
-    def frames(self, run_id: str, case: str) -> list[dict]:
+    def frames(self, run_id: str, case: str) -> list[dict[str, Any]]:
         """One case's recorded decisions (none: empty); :class:`RunFilesError` when its frame log is damaged."""
         try:
             return read_frames(self.dir / run_id, case)
         except FramesFileError as exc:
             raise RunFilesError(f"run {run_id}: {self._shown(run_id, exc)}") from exc
 
-    def _progress(self, run_id: str, kind: str) -> tuple[int, dict | None, str | None]:
+    def _progress(self, run_id: str, kind: str) -> tuple[int, dict[str, Any] | None, str | None]:
         if kind in EXPERIMENTS:
             return experiment_progress(self.dir / run_id)
         try:

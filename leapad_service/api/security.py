@@ -54,7 +54,7 @@ class SecurityHeaders:
         await self.app(scope, receive, with_headers)
 
 
-def _short(value) -> object:
+def _short(value: object) -> object:
     # JSON-safe and short: NaN is not JSON, and a 30 MB string must not go back to the client
     if value is None or isinstance(value, int):
         return value

@@ -4,7 +4,7 @@ experiments themselves are the pipelines' (pipelines/adaptation.py, pipelines/in
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -24,6 +24,9 @@ from leapad_service.cli.experiment_options import (
     usage_errors,
 )
 
+if TYPE_CHECKING:  # the commands import the pipelines lazily, so --help stays fast
+    from leapad_service.pipelines.unseen_place import PlaceInputs
+
 Town = Annotated[str | None, typer.Option(
     help="the unseen town, whose samples the training-town memory must not hold (default: the town of the "
          "evaluated cases; with neither --cases nor --memory-cases, the test town: its short routes are evaluated, "
@@ -39,8 +42,9 @@ Reflection = Annotated[bool, typer.Option(help="row (c): System I drives the mem
 Shots = Annotated[int, typer.Option(min=1)]
 
 
-def _place_inputs(name: str, agent: str, model, memory, out, cases, memory_cases, town, seeds: int, workers: int,
-                  shots: int):
+def _place_inputs(name: str, agent: str, model: str | None, memory: str | None, out: Path | None,
+                  cases: list[str] | None, memory_cases: list[str] | None, town: str | None, seeds: int, workers: int,
+                  shots: int) -> PlaceInputs:
     """The inputs of an experiment on an unseen place; a usage error where a case is both evaluated and driven
     for memory (before anything is driven)."""
     from leapad_service.pipelines.unseen_place import PlaceInputs, place_cases
@@ -55,7 +59,7 @@ def _place_inputs(name: str, agent: str, model, memory, out, cases, memory_cases
 def adapt_cmd(model: Model = None, memory: Memory = None, out: Out = None, seeds: Seeds = 2, workers: Workers = 2,
               cases: Cases = None, agent: Agent = "heuristic", town: Town = None, shots: Shots = 3,
               memory_cases: MemoryCases = None, reference: Reference = False, reflection: Reflection = True
-              ) -> list[dict]:
+              ) -> list[dict[str, Any]]:
     """Continual learning without retraining on an unseen town: (a) training-town memory, (b) + the Analytic
     Process's memory of the town's other routes, (c) + reflection corrections there; the model never changes.
     Any place works: ``--cases`` are evaluated, ``--memory-cases`` are its other routes."""

@@ -4,12 +4,16 @@ bank as experience after the run (``leapad eval --agent heuristic``, unless --no
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from leapad_service.agents.registry import GATED_AGENTS
 from leapad_service.config import Settings, mask_url
 
+if TYPE_CHECKING:  # imported where it is used, so --help stays fast
+    from leapad_service.evaluation.escalations import EscalationCollector
 
-def escalation_collector(agent: str, settings: Settings, out: Path):
+
+def escalation_collector(agent: str, settings: Settings, out: Path) -> EscalationCollector | None:
     """The hook that keeps a gated System I run's escalations as experience, or None where there are none to
     keep (another agent, --no-gate, --no-learn)."""
     if agent not in GATED_AGENTS or not (settings.gate.enabled and settings.gate.learn):
@@ -19,7 +23,7 @@ def escalation_collector(agent: str, settings: Settings, out: Path):
     return EscalationCollector(run_id=f"gate:{out.name}")
 
 
-def store_escalations(collector, settings: Settings) -> str:
+def store_escalations(collector: EscalationCollector, settings: Settings) -> str:
     """Store a run's collected System II answers in the bank; the line that says how many were kept."""
     from leapad_service.memory.bank import MemoryBank
 

@@ -4,7 +4,7 @@ experiments themselves are the pipelines' (leapad_service/pipelines/)."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -30,11 +30,15 @@ from leapad_service.cli.experiment_options import (
 )
 from leapad_service.config import get_settings, with_overrides
 
+if TYPE_CHECKING:  # the commands import the pipelines lazily, so --help stays fast
+    from leapad_service.pipelines.experiment_setup import ExperimentInputs
+
 experiment_app = typer.Typer(help="The paper's experiments (Tables 3-5, speed) on the test town.",
                              no_args_is_help=True)
 
 
-def _inputs(name: str, model, memory, out, seeds: int, train_seeds: int, workers: int, cases, agent: str):
+def _inputs(name: str, model: str | None, memory: str | None, out: Path | None, seeds: int, train_seeds: int,
+            workers: int, cases: list[str] | None, agent: str) -> ExperimentInputs:
     from leapad_service.pipelines.experiment_setup import ExperimentInputs, benchmark_cases
 
     selected = benchmark_cases(cases)

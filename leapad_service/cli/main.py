@@ -21,7 +21,7 @@ from leapad_service.config import Settings, get_settings, with_overrides
 from leapad_service.evaluation.cases import CaseSelectionError, select_cases
 from leapad_service.evaluation.evaluate import evaluate
 from leapad_service.evaluation.results import ResumeMismatchError, summary_markdown
-from leapad_service.evaluation.runner import AgentBuildError
+from leapad_service.evaluation.runner import AgentBuildError, TaskOutput
 from leapad_service.evaluation.summary import fallback_warning
 from leapad_service.logs import setup_logging
 from leapad_service.sim.display import NO_DISPLAY_HINT, display_problem
@@ -174,7 +174,8 @@ def _fail(exc: Exception) -> None:
     raise typer.Exit(code=2)
 
 
-def _eval_with_reflection(cases, agent, out, settings, workers, seed, resume, net, embedded) -> None:
+def _eval_with_reflection(cases: list[str], agent: str, out: Path, settings: Settings, workers: int | None,
+                          seed: int | None, resume: bool, net: str | None, embedded: bool) -> None:
     from contextlib import nullcontext
 
     from leapad_service.evaluation.accumulate import town_of
@@ -185,7 +186,7 @@ def _eval_with_reflection(cases, agent, out, settings, workers, seed, resume, ne
     bank = MemoryBank(settings.memory)
     run_id = f"{agent}:{out.name}"
 
-    def on_output(o) -> None:
+    def on_output(o: TaskOutput) -> None:
         for ev in o.events:
             ev.run_id, ev.town = run_id, town_of(ev.case)
         enqueue(o.events, settings, bank)

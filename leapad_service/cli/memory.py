@@ -39,7 +39,8 @@ def open_bank(memory: str | None) -> MemoryBank:
         raise typer.BadParameter(str(exc)) from exc
 
 
-def _filter(town, source, decision, withdrawn, text) -> SampleFilter:
+def _filter(town: str | None, source: str | None, decision: str | None, withdrawn: str | None,
+            text: str | None) -> SampleFilter:
     try:
         return SampleFilter.from_query({"town": town, "source": source, "decision": decision,
                                         "withdrawn": withdrawn, "text": text})

@@ -9,6 +9,7 @@ from __future__ import annotations
 import io
 import json
 from pathlib import Path
+from typing import Any
 
 from pydantic import BaseModel
 
@@ -28,11 +29,11 @@ class ReplayInfo(BaseModel):
     seconds: float  #: simulated time the replay covers
 
 
-def _case_record(run_dir: Path, case: str) -> dict:
+def _case_record(run_dir: Path, case: str) -> dict[str, Any]:
     results = run_dir / "results.json"
     if not results.is_file():
         raise ReplayError(f"{run_dir} is not a results directory (no results.json)")
-    cases = json.loads(results.read_text(encoding="utf-8")).get("cases", [])
+    cases: list[dict[str, Any]] = json.loads(results.read_text(encoding="utf-8")).get("cases", [])
     for record in cases:
         if case in (record.get("case"), record.get("case_id")):
             return record
@@ -40,7 +41,7 @@ def _case_record(run_dir: Path, case: str) -> dict:
     raise ReplayError(f"no case '{case}' in {results} (its cases: {known}{', ...' if len(cases) > 10 else ''})")
 
 
-def recorded_frames(run_dir: Path, case: str) -> tuple[dict, list[dict]]:
+def recorded_frames(run_dir: Path, case: str) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """The case's result record and its recorded frames that carry a scene (what the bird's-eye view draws)."""
     record = _case_record(run_dir, case)
     path = frames_path(run_dir, record["case"])

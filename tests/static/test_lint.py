@@ -1,5 +1,5 @@
 """Static checks run in the suite: ruff over the code, the scenario builder, tests and benchmarks, and mypy:
---strict over the package but its top floors, plain over those and the scenario builder (pyproject.toml)."""
+--strict over the whole package, plain over the scenario builder (pyproject.toml)."""
 
 from __future__ import annotations
 
@@ -18,10 +18,10 @@ def test_ruff_finds_nothing():
     assert out.returncode == 0, out.stdout + out.stderr
 
 
-def test_mypy_passes_strict_on_the_package_and_plain_on_its_top_floors():
-    """One mypy run (issues 13 and 30): ``--strict`` over the package, with pyproject's overrides holding the two
-    top floors (api, cli) and the scenario builder the wheel ships, sumo_scenarios/ (its scripts import builder/
-    and realworld_inputs as top-level modules, as mypy reads a folder without __init__.py), to plain mypy. The
+def test_mypy_passes_strict_on_the_package_and_plain_on_the_scenario_builder():
+    """One mypy run (issues 13 and 30): ``--strict`` over every package, api and cli included, with pyproject's
+    overrides holding the scenario builder the wheel ships, sumo_scenarios/ (its scripts import builder/ and
+    realworld_inputs as top-level modules, as mypy reads a folder without __init__.py), to plain mypy. The
     untyped libraries (SUMO's, wordllama, diskcache, ...) are Any to it, and a Hugging Face model or tokenizer is
     Any where learning/ passes one: see [tool.mypy] in pyproject.toml. One run, not two, because a cold run over
     186 modules takes a minute or two on two cores; the cache is mypy's own default, .mypy_cache, which `mypy

@@ -13,13 +13,13 @@ router = APIRouter(tags=["health"], route_class=CheckedRoute)
 
 
 @router.get("/health")
-def health() -> dict:
+def health() -> dict[str, str]:
     """The process is up."""
     return {"status": "ok", "version": __version__}
 
 
 @router.get("/ready")
-def ready(bank: BankDep) -> dict:
+def ready(bank: BankDep) -> dict[str, str]:
     """The memory bank's database answers."""
     try:
         bank.revision()

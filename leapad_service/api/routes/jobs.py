@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, Path, Query
 
@@ -11,12 +11,13 @@ from leapad_service.api.models import Page
 from leapad_service.api.security import CheckedRoute
 from leapad_service.errors import NotFoundError
 from leapad_service.jobs.store import JobStatus
+from leapad_service.memory.models import ReflectionJobRow
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"], dependencies=[ReadKeyDep], route_class=CheckedRoute)
 JobId = Annotated[str, Path(min_length=1, max_length=40)]
 
 
-def job_view(row, full: bool = False) -> dict:
+def job_view(row: ReflectionJobRow, full: bool = False) -> dict[str, Any]:
     """A job as JSON (``full`` adds its history)."""
     out = {"id": row.id, "run_id": row.run_id, "case": row.case, "status": row.status, "attempts": row.attempts,
            "error": row.error, "result": row.result, "created_at": row.created_at.isoformat(),
@@ -38,7 +39,7 @@ def list_jobs(jobs: JobsDep, offset: Offset = 0, limit: Limit = 50, status: JobS
 
 
 @router.get("/{job_id}")
-def get_job(jobs: JobsDep, job_id: JobId) -> dict:
+def get_job(jobs: JobsDep, job_id: JobId) -> dict[str, Any]:
     """One job with its history."""
     row = jobs.get(job_id)
     if row is None:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, Query, Request
 from fastapi.responses import Response, StreamingResponse
@@ -14,7 +14,7 @@ from leapad_service.api.deps import ApiKeyDep, BankDep, Limit, Offset, ReadKeyDe
 from leapad_service.api.models import ChangedResponse, EditRequest, IdsRequest, ImportResponse, Page, SearchRequest
 from leapad_service.api.security import CheckedRoute, lone_surrogate, refuse_lone_surrogates
 from leapad_service.chat_format.records import ImportFormatError, dump_record, parse_jsonl
-from leapad_service.memory.bank import SampleFilter, SampleNotFoundError
+from leapad_service.memory.bank import MemoryBank, SampleFilter, SampleNotFoundError
 from leapad_service.memory.filters import MAX_TEXT, MAX_TOWN
 from leapad_service.schemas import MemorySample, MemorySampleIn, MetaAction, SampleSource, SearchHit
 
@@ -24,7 +24,7 @@ Town = Annotated[str | None, Query(max_length=MAX_TOWN)]
 Text = Annotated[str | None, Query(max_length=MAX_TEXT)]
 
 
-def _filter(**q) -> SampleFilter:
+def _filter(**q: object) -> SampleFilter:
     # a FilterError answers 422 with its message (api.errors), as a missing sample answers 404
     return SampleFilter.from_query({k: None if v is None else str(getattr(v, "value", v)) for k, v in q.items()})
 
@@ -42,7 +42,7 @@ def list_memory(bank: BankDep, offset: Offset = 0, limit: Limit = 50, town: Town
 
 
 @router.get("/v1/memory/stats", dependencies=[ReadKeyDep])
-def memory_stats(bank: BankDep) -> dict:
+def memory_stats(bank: BankDep) -> dict[str, Any]:
     """Counts per town, decision and source; the encoder and the index state."""
     return bank.stats()
 
@@ -117,7 +117,7 @@ async def import_jsonl(bank: BankDep, request: Request) -> ImportResponse:
     return await run_in_threadpool(_import, bank, text)
 
 
-def _import(bank, text: str) -> ImportResponse:
+def _import(bank: MemoryBank, text: str) -> ImportResponse:
     try:  # an ImportFormatError answers 422, "nothing imported: " and its message (api.errors)
         samples = list(parse_jsonl(text))
     except UnicodeEncodeError as exc:  # the chat format hashes its text: a lone surrogate stops it there
