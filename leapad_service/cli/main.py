@@ -314,8 +314,9 @@ def demo_cmd(
     cache: Annotated[bool, typer.Option(help="use the stage cache (--no-cache: drive everything)")] = True,
 ) -> None:
     """The main job: accumulate experience with the Analytic Process, distil the Heuristic Process (one model
-    per training seed), score all agents on the test town, reflect on the heuristic's accidents, fine-tune and
-    score it again on the corrected routes and on routes no reflection touched."""
+    per training seed), score all agents on the test town, reflect on the heuristic's failures and score the
+    same models again, not retrained, with the corrections in memory (on the corrected routes and on routes no
+    reflection touched), then behind the gate to the Analytic Process."""
     import sys
 
     from leapad_service.memory.encoders import EncoderError, check_local_encoder
