@@ -44,6 +44,7 @@ def cmdline(pid):
         return b""
 
 
+@pytest.mark.slow
 def test_accumulation_is_complete_and_survives_a_killed_worker(tmp_path):
     clean_db = tmp_path / "clean.db"
     proc = accumulate(f"sqlite:///{clean_db}", tmp_path / "clean")
@@ -80,6 +81,7 @@ def test_town_of_reads_town_json_or_the_folder(tmp_path):
     assert town_of(str(grid)) == "grid_signals"
 
 
+@pytest.mark.slow
 def test_a_rerun_after_sigkill_under_a_new_run_id_stores_nothing_twice(tmp_path):
     """Issue 12, item 7: the run id was part of the dedup key, so a rerun stored every sample again."""
     cases = HAZARDS[:3]

@@ -15,7 +15,7 @@ import sys
 import pytest
 from repo_paths import ROOT
 
-pytestmark = pytest.mark.sumo  # the evaluation starts SUMO
+pytestmark = [pytest.mark.sumo, pytest.mark.slow]  # the evaluation starts SUMO
 
 EXAMPLE = re.compile(r'^```\w+ title="leapad-cruise/(?P<path>[^"]+)"\n(?P<body>.*?)^```$', re.M | re.S)
 

@@ -8,7 +8,7 @@ import sys
 import pytest
 from openai_stub import OpenAIStub
 
-pytestmark = pytest.mark.sumo
+pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
 GO = "## Reasoning\nThe road ahead is clear.\n## Decision\nAC"
 

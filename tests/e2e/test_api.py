@@ -124,6 +124,7 @@ def test_jobs_are_listed_with_their_state(api):
     assert api.get("/v1/jobs", params={"status": "done"}).json()["items"] == []
 
 
+@pytest.mark.slow
 @pytest.mark.sumo
 def test_a_run_starts_reports_progress_and_results(tmp_path, constructed_cases):
     api = make_api(tmp_path, roots=[constructed_cases["clean"].parent.parent])

@@ -78,6 +78,7 @@ def test_the_command_line_takes_only_what_the_server_chose(tmp_path):
     assert loop[4] == "loop" and "--thresholds" not in loop
 
 
+@pytest.mark.slow
 def test_an_experiment_run_reports_its_end_and_its_damaged_files(tmp_path):
     api = make_api(tmp_path, model=str(tmp_path / "not-a-checkpoint"))
     r = api.post("/v1/experiments", json={"cases": [CUT_IN], "seeds": 2}, headers=KEY)
@@ -106,6 +107,7 @@ def test_a_running_experiment_is_stopped_with_its_process_group(tmp_path):
     assert api.post(f"/v1/runs/{run['id']}/stop", headers=KEY).json()["status"] in ("stopped", "failed")
 
 
+@pytest.mark.slow
 @pytest.mark.sumo
 def test_a_gate_experiment_runs_to_its_summary(tmp_path, constructed_cases):
     from leapad_service.learning.train import TrainConfig, train

@@ -183,6 +183,7 @@ def test_export_with_unicode_line_breaks_imports_again(tmp_path):
 
 
 # --- 11. run state after a restart -------------------------------------------------------------------------------
+@pytest.mark.slow
 def test_run_state_survives_an_api_restart_and_the_log_is_closed(tmp_path):
     cases = tmp_path / "cases"
     cases.mkdir()

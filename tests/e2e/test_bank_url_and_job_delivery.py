@@ -38,6 +38,7 @@ def test_every_spelling_of_a_sqlite_url_gets_the_integrity_check(tmp_path, spell
         assert path.stat().st_size == size, f"{path.name} was written to"
 
 
+@pytest.mark.slow
 def test_db_check_never_writes(tmp_path):
     env = {k: v for k, v in os.environ.items() if not k.startswith("LEAPAD_")}
     for path in [*_damaged(tmp_path), tmp_path / "missing.db"]:

@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-pytestmark = pytest.mark.sumo
+pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 CASES = ("clean", "rear_end", "red_light", "signalized")
 INTERVAL = r"-?\d+\.\d \[-?\d+\.\d, -?\d+\.\d\]"
 

@@ -1,5 +1,6 @@
 """The demo trains its training seeds in parallel worker processes, on the pool that survives worker deaths."""
 
+import pytest
 from synthetic import synthetic_bank
 
 from leapad_service.config import MemorySettings
@@ -7,6 +8,7 @@ from leapad_service.learning.train import TrainConfig
 from leapad_service.pipelines.parallel_training import train_in_workers
 
 
+@pytest.mark.slow
 def test_training_seeds_run_in_workers_and_each_writes_its_checkpoint(tmp_path):
     bank = synthetic_bank(tmp_path / "bank.db")
     bank.close()

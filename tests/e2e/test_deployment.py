@@ -4,10 +4,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import yaml
 from repo_paths import ROOT
 
 
+@pytest.mark.slow
 def test_compose_services_run_leapad_commands():
     doc = yaml.safe_load((ROOT / "docker-compose.yml").read_text())
     services = doc["services"]

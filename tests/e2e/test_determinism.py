@@ -13,7 +13,7 @@ import pytest
 from repo_paths import ROOT
 from sqlalchemy import create_engine, text
 
-pytestmark = pytest.mark.sumo
+pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
 REPO = ROOT
 DRIVE = ["sumo_scenarios/towns/random_urban/short/14.sumocfg", "sumo_scenarios/towns/random_urban/short/08.sumocfg",

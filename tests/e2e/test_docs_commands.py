@@ -43,6 +43,7 @@ def test_the_docs_mark_commands_to_run():
             assert not command.endswith("\\"), f"{page}: one command per line, no continuation: {command}"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("page", pages(), ids=lambda p: p.relative_to(DOCS).as_posix())
 def test_marked_commands_run_as_pasted(page, tmp_path):
     work = tmp_path / "repo"

@@ -49,6 +49,7 @@ def test_eval_writes_results_and_isolates_bad_cases(constructed_cases, tmp_path)
     assert {"type", "time", "x", "y", "lane", "penalty"} <= set(first)
 
 
+@pytest.mark.slow
 def test_resume_skips_scored_cases_and_same_seed_same_results(constructed_cases, tmp_path):
     cases = [str(constructed_cases["signalized"]), str(constructed_cases["pedestrian"])]
     out = tmp_path / "out"
@@ -69,6 +70,7 @@ def test_resume_skips_scored_cases_and_same_seed_same_results(constructed_cases,
     assert mismatch.returncode != 0 and "holds agent 'sumo'" in mismatch.stderr
 
 
+@pytest.mark.slow
 def test_unknown_agent_and_empty_selection_are_usage_errors(tmp_path):
     proc = leapad("eval", str(tmp_path), "--agent", "nobody")
     assert proc.returncode == 2 and "unknown agent 'nobody'" in proc.stderr
@@ -76,6 +78,7 @@ def test_unknown_agent_and_empty_selection_are_usage_errors(tmp_path):
     assert proc.returncode == 2 and "no .sumocfg files under directory" in proc.stderr
 
 
+@pytest.mark.slow
 def test_noise_flag_switches_the_perception_noise_model_on(constructed_cases, tmp_path):
     case = str(constructed_cases["rear_end"])
     scenes = {}

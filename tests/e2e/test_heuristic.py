@@ -102,6 +102,7 @@ def test_a_folder_of_checkpoints_is_an_ensemble_that_averages_its_members(small_
         a.close()
 
 
+@pytest.mark.slow
 def test_heuristic_agent_drives_with_grounded_reasoning(small_bank, constructed_cases, tmp_path):
     bank, root = small_bank
     train(bank, root / "drive_model", TrainConfig(epochs=8, seed=0, val_fraction=0.0))
@@ -133,6 +134,7 @@ def test_untrained_and_broken_checkpoints(small_bank, tmp_path):
     assert list(evenly_spaced(10, 4)) == [0, 3, 6, 9] and list(evenly_spaced(3, 5)) == [0, 1, 2]
 
 
+@pytest.mark.slow
 def test_shots_experiment_runs_one_model_per_training_seed(small_bank, constructed_cases, tmp_path):
     bank, root = small_bank
     out = tmp_path / "shots"
@@ -168,6 +170,7 @@ def test_fine_tuning_continues_from_a_checkpoint_and_weights_corrections(small_b
     assert m["reflection_samples"] == 1 and m["train_samples"] == m["samples"] + 4  # seen 5 times
 
 
+@pytest.mark.slow
 def test_adapt_on_any_place_gathers_its_memory_and_refuses_an_evaluated_memory_case(small_bank, constructed_cases,
                                                                                    tmp_path):
     bank, root = small_bank

@@ -10,7 +10,7 @@ import sys
 import pytest
 from test_heuristic import small_bank  # noqa: F401  (the shared accumulated bank fixture)
 
-pytestmark = pytest.mark.sumo
+pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
 
 def cli(*args, timeout=900):

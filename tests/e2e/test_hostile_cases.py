@@ -99,7 +99,7 @@ def _reset_peak_rss() -> None:
 
 @pytest.mark.parametrize("probe, expected", [
     (hostile.gzip_bomb_config, "than"),  # past the config's byte cap or its element cap, whichever comes first
-    (lambda: hostile.gzip_bomb_routes(600), "unpacks to more than"),
+    pytest.param(lambda: hostile.gzip_bomb_routes(600), "unpacks to more than", marks=pytest.mark.slow),
     (hostile.huge_element, "larger than"),
     (hostile.huge_attribute, "token"),
     (hostile.include_fanout, "includes"),
@@ -165,6 +165,7 @@ def test_a_case_root_config_naming_a_file_outside_the_roots_is_refused(tmp_path)
     assert r.status_code == 422 and "outside the case's folder" in r.json()["detail"], r.text
 
 
+@pytest.mark.slow
 def test_serving_the_api_believes_no_forwarded_header_by_default(tmp_path):
     """Point 5 through the real server: uvicorn on its own trusts X-Forwarded-For from 127.0.0.1."""
     import socket

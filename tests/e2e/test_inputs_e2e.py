@@ -110,6 +110,7 @@ def _eval(tmp_path: Path, *args: str) -> dict:
     return json.loads((out / "results.json").read_text())["cases"][0]
 
 
+@pytest.mark.slow
 def test_real_network_with_gz_files_and_spaced_lists_ego_added_on_a_route(tmp_path):
     folder = _copy("TAVF-Hamburg", tmp_path)
     # two edges 90 m apart with a gap between them that SUMO's router fills
@@ -119,6 +120,7 @@ def test_real_network_with_gz_files_and_spaced_lists_ego_added_on_a_route(tmp_pa
     assert 80 < case["route_length_m"] < 100 and case["decisions"] > 0
 
 
+@pytest.mark.slow
 def test_real_network_beginning_at_50300_s_with_an_existing_vehicle_as_ego(tmp_path):
     folder = _copy("Doerpfeldstr", tmp_path)
     case = _eval(tmp_path, str(folder / "all_modes.sumocfg"), "--ego-id", "1")

@@ -63,6 +63,7 @@ def test_setup_is_idempotent_and_keeps_libraries_quiet():
         logging.getLogger("leapad_service").setLevel(logging.NOTSET)
 
 
+@pytest.mark.slow
 @pytest.mark.sumo
 def test_a_failed_case_in_a_batch_is_traceable_from_json_logs(constructed_cases, tmp_path):
     good = str(constructed_cases["red_light"])

@@ -134,6 +134,7 @@ def _writer(url, n):
     b.close()
 
 
+@pytest.mark.slow
 def test_a_second_process_reads_while_one_writes(tmp_path, encoder):
     url = f"sqlite:///{tmp_path / 'shared'}.db"
     reader = MemoryBank(MemorySettings(url=url, refresh_s=0.0), encoder)

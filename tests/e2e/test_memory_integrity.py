@@ -41,6 +41,7 @@ def encoder():
     return WordLlamaEncoder()
 
 
+@pytest.mark.slow
 def test_index_ids_equal_active_rows_with_two_writer_processes(tmp_path, encoder):
     url = f"sqlite:///{tmp_path / 'shared.db'}"
     searcher = MemoryBank(MemorySettings(url=url, refresh_s=3600), encoder)  # it never polls: only writes sync
@@ -88,6 +89,7 @@ def test_withdrawn_by_another_process_is_not_found_after_an_own_write(tmp_path, 
     assert again.cache.ids() == again.active_ids() and first not in again.cache.ids()
 
 
+@pytest.mark.slow
 def test_empty_and_truncated_bank_files_are_refused(tmp_path, encoder):
     empty = tmp_path / "empty.db"
     empty.touch()

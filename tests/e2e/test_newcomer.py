@@ -16,6 +16,7 @@ def leapad(*args, cwd):
                           cwd=cwd, timeout=300)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model, message", [
     (None, "the heuristic agent needs a model"),
     ("runs/heuristic", "runs/heuristic is not a heuristic checkpoint"),
@@ -30,6 +31,7 @@ def test_an_agent_that_cannot_be_built_fails_the_run_once_up_front(tmp_path, mod
     assert not (tmp_path / "out").exists()  # nothing ran, nothing was written
 
 
+@pytest.mark.slow
 def test_the_default_bank_is_announced_when_created_and_ignored_by_git(tmp_path):
     first = leapad("memory", "stats", cwd=tmp_path)
     assert first.returncode == 0

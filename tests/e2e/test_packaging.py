@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from repo_paths import ROOT
 
-pytestmark = pytest.mark.sumo
+pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
 
 def _run(cmd: list[str], cwd: Path, timeout: int = 300) -> str:

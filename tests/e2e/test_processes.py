@@ -75,6 +75,7 @@ def long_episodes(constructed_cases, tmp_path, monkeypatch) -> list[str]:
     return cases
 
 
+@pytest.mark.slow
 def test_killing_eval_with_sigkill_leaves_no_worker(tmp_path, long_episodes):
     cases = long_episodes
     log = tmp_path / "eval.log"

@@ -40,6 +40,7 @@ def wait_for(store, job_id, status, timeout=60):
     raise AssertionError(f"job {job_id} never reached {status}: {store.get(job_id).status}")
 
 
+@pytest.mark.slow
 @pytest.mark.sumo
 def test_eval_reflects_on_each_accident_once(constructed_cases, tmp_path):
     env = {**os.environ, "LEAPAD_PERCEPTION__RANGE_M": "6", "LEAPAD_REFLECTION__QUEUE_PATH": str(tmp_path / "q.db")}
@@ -72,6 +73,7 @@ def test_submitting_an_event_twice_is_one_job(tmp_path):
     assert JobStore(bank).counts()["queued"] == 1
 
 
+@pytest.mark.slow
 def test_killing_the_worker_mid_job_loses_nothing_and_duplicates_nothing(tmp_path):
     with OpenAIStub([("sleep", 4.0, REPLY), ("reply", REPLY)]) as stub:
         s = settings_for(tmp_path, backend="llm")

@@ -21,6 +21,8 @@ from leapad_service.jobs.store import JobStore
 from leapad_service.memory.bank import MemoryBank, SampleFilter
 from leapad_service.schemas import MemorySampleIn
 
+pytestmark = pytest.mark.slow
+
 PG_BIN = sorted(glob.glob("/usr/lib/postgresql/*/bin"))
 REDIS = shutil.which("redis-server")
 

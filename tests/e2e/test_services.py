@@ -86,6 +86,7 @@ def test_service_mode_matches_the_embedded_mode(constructed_cases, services, cas
         assert getattr(served.result, key) == getattr(embedded.result, key)
 
 
+@pytest.mark.slow
 def test_dead_slow_or_garbage_deciders_fall_back_and_are_counted(constructed_cases, services):
     scene_url, analytic_url = services
     embedded = drive(constructed_cases["signalized"], Settings(), "analytic")
@@ -127,6 +128,7 @@ def test_a_decider_killed_mid_episode_hands_over_to_the_analytic_service(constru
     assert out.result.status.value == "scored" and out.result.infractions == []
 
 
+@pytest.mark.slow
 def test_leapad_serve_with_worker_processes_answers_like_the_embedded_scene(tmp_path):
     import subprocess
     import sys

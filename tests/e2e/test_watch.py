@@ -68,6 +68,7 @@ def test_gui_screenshot_shows_the_followed_ego(constructed_cases, tmp_path):
     assert any(_ego_at_centre(constructed_cases["clean"], tmp_path / f"shot{k}.png") for k in range(2))
 
 
+@pytest.mark.slow
 def test_replay_writes_one_gif_frame_per_recorded_scene(constructed_cases, tmp_path):
     case = str(constructed_cases["rear_end"])
     run = tmp_path / "run"
@@ -84,6 +85,7 @@ def test_replay_writes_one_gif_frame_per_recorded_scene(constructed_cases, tmp_p
     assert bad.returncode == 2 and "no case 'towns/nowhere/00'" in bad.stderr
 
 
+@pytest.mark.slow
 def test_replay_of_an_agent_without_scenes_says_so(constructed_cases, tmp_path):
     case = str(constructed_cases["clean"])
     run = tmp_path / "run"

@@ -208,6 +208,7 @@ def test_the_command_check_catches_typos():
         "leapad agents", "leapad eval y --seed $S"]
 
 
+@pytest.mark.slow
 def test_every_leapad_command_in_the_docs_names_real_subcommands_and_options():
     problems, checked = [], 0
     for page in [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import pytest
 from repo_paths import ROOT
 
 
@@ -18,6 +19,7 @@ def test_ruff_finds_nothing():
     assert out.returncode == 0, out.stdout + out.stderr
 
 
+@pytest.mark.slow
 def test_mypy_passes_strict_on_the_package_and_plain_on_the_scenario_builder():
     """One mypy run (issues 13 and 30): ``--strict`` over every package, api and cli included, with pyproject's
     overrides holding the scenario builder the wheel ships, sumo_scenarios/ (its scripts import builder/ and

@@ -32,6 +32,7 @@ HOSTILE = ["<img src=x onerror=alert(7)>", "%_%\\", "\u2028\u0085\r\n", "x" * 60
 SAMPLE = {"scene_text": "s", "caption": "c", "reasoning": "r", "decision": "STOP"}
 
 
+@pytest.mark.slow
 @schema.exclude(path="/v1/runs", method="POST").parametrize()
 @settings(max_examples=25, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
 def test_no_input_causes_a_server_error(case):

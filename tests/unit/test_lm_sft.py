@@ -11,6 +11,8 @@ from leapad_service.learning.lm.runtime import META_FILE, LMRunner
 from leapad_service.learning.lm.scratch import ScratchConfig, build_scratch_model
 from leapad_service.learning.lm.sft import LMTrainConfig, train_lm
 
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def base(tmp_path_factory):
