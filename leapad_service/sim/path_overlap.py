@@ -1,9 +1,11 @@
-"""Road users standing in the ego's path while on none of its lanes (pure geometry).
+"""Road users in the ego's path while on none of its lanes (pure geometry).
 
 The leader rule sees what SUMO puts on the path's lanes, and the junction rules see where other links meet the
 path. A vehicle or cyclist that stopped after its link crossed the path, on a lane drawn beside or over the
-ego's internal lane, is on neither, yet the ego would drive into it. Its footprint is measured against the
-path's centre line itself, bends and junctions included.
+ego's internal lane, is on neither, yet the ego would drive into it. Nor is a long vehicle finishing a turn
+towards the ego: once its front is past the conflict of the two links, no junction rule sees the body it still
+swings through the ego's lane. Its footprint is measured against the path's centre line itself, bends and
+junctions included.
 """
 
 from __future__ import annotations
@@ -15,6 +17,10 @@ from leapad_service.sim.geometry import ONCOMING_HEADING, heading_of, heading_ve
 
 #: a road user slower than this stands in the path; a faster one crosses it, which the junction rules judge [m/s]
 STANDING_SPEED = 1.0
+#: unless it faces against the path (more than this off its heading where it overlaps) and comes towards the
+#: ego this close ahead: braking is all that helps, whatever its link [deg], [m]
+AGAINST_HEADING = 90.0
+ONCOMING_RANGE_M = 20.0
 
 Point = tuple[float, float]
 
@@ -63,17 +69,18 @@ def footprint(front: Point, angle: float, length: float) -> list[Point]:
     return [(front[0] - hx * length * f, front[1] - hy * length * f) for f in (0.0, 0.5, 1.0)]
 
 
-def standing_in_path(path: PathLine, front: Point, angle: float, length: float, width: float, speed: float,
-                     ego_half_width: float) -> tuple[float, bool] | None:
-    """Where a slow road user's footprint overlaps the ego's path: the distance along the path from the ego's
-    front to its nearest part, and whether it faces against the path; None where it is clear of the path or
-    moving across it."""
-    if speed >= STANDING_SPEED:
-        return None
+def in_path(path: PathLine, front: Point, angle: float, length: float, width: float, speed: float,
+            ego_half_width: float) -> tuple[float, bool] | None:
+    """Where a road user's footprint overlaps the ego's path: the distance along the path from the ego's front
+    to its nearest part, and whether it faces against the path; None where it is clear of the path, or moving
+    and not coming towards the ego close ahead (a crossing road user is the junction rules')."""
     reach = ego_half_width + width / 2.0
     hits = [hit for q in footprint(front, angle, length) if (hit := path.locate(q)) is not None and hit[1] <= reach]
     ahead = [hit for hit in hits if hit[0] > 0.0]
     if not ahead:
         return None
     nearest = min(ahead, key=lambda h: h[0])
-    return nearest[0], abs(relative_angle(angle, nearest[2])) > ONCOMING_HEADING
+    off = abs(relative_angle(angle, nearest[2]))
+    if speed >= STANDING_SPEED and (off <= AGAINST_HEADING or nearest[0] > ONCOMING_RANGE_M):
+        return None
+    return nearest[0], off > (AGAINST_HEADING if speed >= STANDING_SPEED else ONCOMING_HEADING)

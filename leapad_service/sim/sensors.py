@@ -25,7 +25,7 @@ from leapad_service.schemas import (
 from leapad_service.sim.conflicts import topology_foes
 from leapad_service.sim.geometry import ONCOMING_HEADING, relative_angle
 from leapad_service.sim.lanes import LaneCache
-from leapad_service.sim.path_overlap import STANDING_SPEED, PathLine, standing_in_path
+from leapad_service.sim.path_overlap import PathLine, in_path
 from leapad_service.sim.sumo_api import libsumo
 from leapad_service.sim.sumo_ids import STOP_STATES, edge_of, is_internal
 
@@ -291,7 +291,7 @@ class Sensors:
                 signals=signals, next_edge=next_edge,
             ))
         self._partial_leader(objects, reach)
-        self._standing_in_path(objects, offsets, reach)
+        self._in_path(objects, offsets, reach)
         foes = self._junction_foes(set(positions), links_by_lane, reach)
         foes += self._topology_foes(objects, positions, offsets, links_by_lane, {f.foe_id for f in foes})
         self._mark_followers(objects, {f.foe_id for f in foes}, reach)
@@ -331,18 +331,18 @@ class Sensors:
                 found = libsumo.vehicle.getLeader(obj.id, reach)
                 obj.follows_ego = bool(found) and found[0] == self.ego
 
-    def _standing_in_path(self, objects: list[PerceivedObject], offsets: dict[str, float], reach: float) -> None:
-        """A slow vehicle off the path's lanes whose footprint overlaps the path: measure it along the path, as
-        a leader (it stopped after its link crossed the ego's, on a lane drawn over the ego's)."""
-        slow = [o for o in objects if o.route_distance is None and o.category is not ObjectCategory.PEDESTRIAN
-                and o.speed < STANDING_SPEED]
-        if not slow:
+    def _in_path(self, objects: list[PerceivedObject], offsets: dict[str, float], reach: float) -> None:
+        """A vehicle off the path's lanes whose footprint overlaps the path, standing (it stopped after its link
+        crossed the ego's, on a lane drawn over the ego's) or coming towards the ego close ahead (a long one
+        finishing its turn): measure it along the path, as a leader (:func:`.path_overlap.in_path`)."""
+        off_lanes = [o for o in objects if o.route_distance is None and o.category is not ObjectCategory.PEDESTRIAN]
+        if not off_lanes:
             return
         path = PathLine([(self.lanes.shape(lane), start) for lane, start in sorted(offsets.items(),
                                                                                    key=lambda item: item[1])], reach)
         half_width = libsumo.vehicle.getWidth(self.ego) / 2.0
-        for obj in slow:
-            found = standing_in_path(path, (obj.x, obj.y), obj.angle, obj.length, obj.width, obj.speed, half_width)
+        for obj in off_lanes:
+            found = in_path(path, (obj.x, obj.y), obj.angle, obj.length, obj.width, obj.speed, half_width)
             if found is not None:
                 obj.route_distance, obj.against_lane = found[0] + obj.length, found[1]
 
