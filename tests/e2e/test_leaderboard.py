@@ -16,7 +16,7 @@ from leapad_service.config import Settings
 from leapad_service.evaluation.evaluate import evaluate
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-pytestmark = [pytest.mark.sumo,
+pytestmark = [pytest.mark.sumo, pytest.mark.slow,  # a real browser on a served API: seconds a page
               pytest.mark.skipif(not Path(CHROMIUM).exists(), reason="Debian's chromium is not installed (.ci/run installs it)")]
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync"]

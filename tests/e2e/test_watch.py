@@ -34,6 +34,7 @@ def _frames(run: Path) -> list[dict]:
 
 
 @needs_xvfb
+@pytest.mark.slow
 def test_gui_runs_the_same_loop_as_libsumo(constructed_cases, tmp_path):
     case = str(constructed_cases["pedestrian"])  # a person too: TraCI reports persons unlike libsumo
     gui = leapad("eval", case, "--agent", "analytic", "--gui", "--out", str(tmp_path / "gui"), xvfb=True,
@@ -62,6 +63,7 @@ def _ego_at_centre(case: Path, shot: Path) -> bool:
 
 
 @needs_xvfb
+@pytest.mark.slow
 def test_gui_screenshot_shows_the_followed_ego(constructed_cases, tmp_path):
     # sumo-gui draws in its own thread, behind the simulation: on a loaded machine one screenshot in a few showed
     # the view before it had moved to the ego, so a second probe is allowed; a view that never follows fails both
