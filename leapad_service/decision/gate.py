@@ -3,11 +3,12 @@ and its calibrated confidence; a proposal that fails either is decided by System
 
 The check is deliberately cheap and one-sided: it never asks whether slowing down is wise, only whether an
 action that keeps or gains speed (AC, IDLE) leaves the ego unable to respect a constraint it can see (a red
-light, a pedestrian on a crossing, a leader, a road user with the right of way at a junction conflict, a short
-time to collision), and whether System I is sure that nothing more cautious is called for. While the ego
-moves, a STOP always passes and a DC fails only where System I itself doubts it should not stop; once it has
-waited ``patience_s`` (the rules' bounded waiting), System I's doubt that waiting on is right is escalated too,
-since that doubt is what leaves an ego blocked. The gate escalates doubt, it does not drive.
+light, a yellow one it can still stop at, a pedestrian on a crossing or at the edge of one that is theirs, a
+leader, a road user with the right of way at a junction conflict, a short time to collision), and whether
+System I is sure that nothing more cautious is called for. While the ego moves, a STOP always passes and a DC
+fails only where System I itself doubts it should not stop; once it has waited ``patience_s`` (the rules'
+bounded waiting), System I's doubt that waiting on is right is escalated too, since that doubt is what leaves
+an ego blocked. The gate escalates doubt, it does not drive.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from leapad_service.config import GateSettings, RulesSettings
+from leapad_service.decision.analytic.bounds import comfortable_stop
 from leapad_service.schemas import (
     Conflict,
     ConflictKind,
@@ -95,12 +97,25 @@ def hard_constraint_failures(action: MetaAction, scene: SceneDescription, rules:
             if room <= need:
                 failures.append(f"red light {obj.id} {obj.distance:.1f} m ahead, inside the {need:.1f} m needed "
                                 f"to stop from {v:.1f} m/s")
+        elif obj.category is ObjectCategory.TRAFFIC_LIGHT and obj.state == "yellow" and comfortable_stop(
+                obj.distance, scene.ego.speed, rules.comfort_decel):
+            failures.append(f"yellow light {obj.id} {obj.distance:.1f} m ahead, where a comfortable stop is still "
+                            f"possible from {scene.ego.speed:.1f} m/s: {action.value} would not stop")
         elif obj.category is ObjectCategory.PEDESTRIAN and obj.path is PathRelation.ON_CROSSING and (
                 obj.conflict is None or obj.conflict.other_exit > 0):
             room = _distance_to(obj) - rules.pedestrian_gap_m
             if room <= need:
                 failures.append(f"pedestrian {obj.id} on a crossing of my path {_distance_to(obj):.1f} m ahead, "
                                 f"inside the {need:.1f} m needed to stop from {v:.1f} m/s")
+        elif (obj.category is ObjectCategory.PEDESTRIAN and obj.path is PathRelation.TO_CROSSING
+              and (c := obj.conflict) is not None and c.right_of_way is RightOfWay.OTHER and c.ego_distance > 0.0):
+            # at the edge of a crossing that SUMO's junction model gives them (a zebra, their green), walking or
+            # standing with their walk leading over it: they may step on at any moment, as the rules assume
+            room = c.ego_distance - rules.pedestrian_gap_m
+            if room <= need:
+                failures.append(f"pedestrian {obj.id} about to cross my path where they have the right of way, "
+                                f"{c.ego_distance:.1f} m ahead, inside the {need:.1f} m needed to stop from "
+                                f"{v:.1f} m/s")
         elif obj.path is PathRelation.LEADER and obj.gap is not None:
             # the leader brakes too: what matters is the difference of the two stopping distances
             lead = obj.speed * obj.speed / (2.0 * rules.comfort_decel)

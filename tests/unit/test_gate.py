@@ -42,6 +42,14 @@ def pedestrian(distance, cleared=False):
                           motion=Motion.CROSSING, speed=1.2, path=PathRelation.ON_CROSSING, conflict=conflict)
 
 
+def waiting_at_zebra(distance, right_of_way=RightOfWay.OTHER):
+    conflict = Conflict(kind=ConflictKind.CROSS, ego_distance=distance, ego_exit=distance + 3, other_distance=1.0,
+                        other_exit=4.0, right_of_way=right_of_way, ego_link="m")
+    return CriticalObject(id="p2", category=ObjectCategory.PEDESTRIAN, lane=LaneRelation.SIDEWALK,
+                          distance=distance + 1, motion=Motion.STOPPED, speed=0.0, path=PathRelation.TO_CROSSING,
+                          conflict=conflict)
+
+
 def leader(gap, speed=0.0, ttc=None):
     return CriticalObject(id="c1", category=ObjectCategory.CAR, lane=LaneRelation.EGO_LANE, distance=gap + 4.5,
                           gap=gap, motion=Motion.STOPPED if speed == 0 else Motion.RECEDING, speed=speed,
@@ -61,6 +69,8 @@ def test_stopping_distance_and_the_speed_an_action_leaves():
     (light(8.0), "red light tl"),
     (pedestrian(9.0), "pedestrian p1 on a crossing of my path"),
     (leader(6.0), "car c1 ahead in my path"),
+    (waiting_at_zebra(9.0), "pedestrian p2 about to cross my path where they have the right of way"),
+    (light(30.0, "yellow"), "yellow light tl 30.0 m ahead, where a comfortable stop is still possible"),
 ])
 def test_a_hard_constraint_within_stopping_distance_escalates_keeping_speed_but_never_slowing(obj, why):
     s = scene(obj)
@@ -75,6 +85,11 @@ def test_constraints_far_enough_away_or_not_binding_pass():
     assert not check(MetaAction.AC, 0.99, scene(light(60.0)), RULES, GATE, 8.3).escalate
     assert not check(MetaAction.AC, 0.99, scene(light(8.0, "green")), RULES, GATE, 8.3).escalate
     assert not check(MetaAction.AC, 0.99, scene(pedestrian(9.0, cleared=True)), RULES, GATE, 8.3).escalate
+    # at the kerb of a crossing that is not theirs now (the ego's green): the rules pass them slowly
+    assert not check(MetaAction.IDLE, 0.99, scene(waiting_at_zebra(9.0, RightOfWay.EGO)), RULES, GATE, 8.3).escalate
+    assert not check(MetaAction.AC, 0.99, scene(waiting_at_zebra(30.0)), RULES, GATE, 8.3).escalate
+    # too close to stop comfortably from 6 m/s (7.2 m needed): the rules drive on through the yellow too
+    assert not check(MetaAction.IDLE, 0.99, scene(light(5.0, "yellow")), RULES, GATE, 8.3).escalate
     # a leader driving away at the ego's speed needs no more room than the standstill gap
     assert not check(MetaAction.IDLE, 0.99, scene(leader(12.0, speed=6.0)), RULES, GATE, 8.3).escalate
     assert not check(MetaAction.AC, 0.99, scene(), RULES, GATE, 8.3).escalate

@@ -57,6 +57,12 @@ def cannot_stop(speed: float, distance: float) -> bool:
     return distance < speed**2 / (2.0 * FOE_DECEL) + speed * FOE_REACTION_S
 
 
+def comfortable_stop(distance: float, speed: float, comfort_decel: float) -> bool:
+    """Whether the ego can still stop comfortably before a light's line ``distance`` ahead from ``speed`` (with a
+    fifth of a second of slack): where it can, a yellow light means stop."""
+    return distance > 0.0 and speed * speed / (2.0 * comfort_decel) <= distance + speed * 0.2
+
+
 @dataclass(frozen=True)
 class Kinematics:
     """Stopping and arrival estimates for the ego, from the reasoner's traffic-rule parameters."""

@@ -2,7 +2,15 @@
 
 from __future__ import annotations
 
-from leapad_service.decision.analytic.bounds import CLEAR_OF_PATH_M, MOVING, STANDING, Bound, Kinematics, who
+from leapad_service.decision.analytic.bounds import (
+    CLEAR_OF_PATH_M,
+    MOVING,
+    STANDING,
+    Bound,
+    Kinematics,
+    comfortable_stop,
+    who,
+)
 from leapad_service.decision.analytic.vehicle_rules import predicted_bounds
 from leapad_service.perception.relations import CORRIDOR_MARGIN_M
 from leapad_service.schemas import (
@@ -74,7 +82,7 @@ def light_bounds(k: Kinematics, obj: CriticalObject, scene: SceneDescription) ->
         # Whether a comfortable stop is possible is judged against the line itself, not against the margin
         # kept before it: an ego that is (nearly) standing before the line can always stay there, even inside
         # the margin, and must not enter on the coming red.
-        if v * v / (2.0 * k.cfg.comfort_decel) <= obj.distance + v * 0.2 and obj.distance > 0.0:
+        if comfortable_stop(obj.distance, v, k.cfg.comfort_decel):
             return [Bound(speed, True, f"yellow light {obj.id} {obj.distance:.1f} m ahead and a comfortable "
                                        f"stop is possible: stop, at most {speed:.1f} m/s", obj.id)]
         return [Bound(k.v_max, False, f"yellow light {obj.id} only {obj.distance:.1f} m ahead: too close "
