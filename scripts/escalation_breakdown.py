@@ -17,9 +17,9 @@ from leapad_service.decision.gate import CAUTION
 from leapad_service.schemas import MetaAction
 
 #: the gate's sentences (decision/gate.py), by how each starts or what it says
-KINDS = (("confidence", "System I's confidence"), ("red light", "red light "), ("pedestrian", "pedestrian "),
-         ("time to collision", "time to collision"), ("leader", "ahead in my path"),
-         ("junction right of way", "has the right of way where our paths meet"))
+KINDS = (("unexplained wait", "I have waited"), ("confidence", "System I's confidence"), ("red light", "red light "),
+         ("yellow light", "yellow light "), ("pedestrian", "pedestrian "), ("time to collision", "time to collision"),
+         ("leader", "ahead in my path"), ("junction right of way", "has the right of way where our paths meet"))
 
 
 def kind_of(reason: str) -> str:

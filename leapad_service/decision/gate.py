@@ -8,7 +8,8 @@ leader, a road user with the right of way at a junction conflict, a short time t
 System I is sure that nothing more cautious is called for. While the ego moves, a STOP always passes and a DC
 fails only where System I itself doubts it should not stop; once it has waited ``patience_s`` (the rules'
 bounded waiting), System I's doubt that waiting on is right is escalated too, since that doubt is what leaves
-an ego blocked. The gate escalates doubt, it does not drive.
+an ego blocked, and so is any wait the scene does not explain (no red light, stop sign or queue ahead). The
+gate escalates doubt, it does not drive.
 """
 
 from __future__ import annotations
@@ -31,6 +32,8 @@ from leapad_service.schemas import (
 #: conflicts at a junction, where SUMO's junction model says who goes first
 _JUNCTION = (ConflictKind.CROSS, ConflictKind.MERGE)
 _MOVING = 0.1  #: [m/s] below this a road user is taken as standing
+#: a standing leader this much beyond the standstill gap still holds the ego in a queue [m]
+QUEUE_SLACK_M = 3.0
 
 #: what a standing ego's waiting is made of: either keeps it where it is
 _WAITING = (MetaAction.DC, MetaAction.STOP)
@@ -136,6 +139,20 @@ def hard_constraint_failures(action: MetaAction, scene: SceneDescription, rules:
     return list(dict.fromkeys(failures))
 
 
+def explained_wait(scene: SceneDescription, rules: RulesSettings) -> bool:
+    """Whether the scene itself explains a standing ego's wait: a red or yellow light, a stop sign not yet
+    served, or a road user standing in its path close ahead (a queue)."""
+    for obj in scene.objects:
+        if obj.category is ObjectCategory.TRAFFIC_LIGHT and obj.state in ("red", "yellow"):
+            return True
+        if obj.category is ObjectCategory.STOP_SIGN and obj.state != "stopped":
+            return True
+        if (obj.path is PathRelation.LEADER and obj.gap is not None and obj.speed < _MOVING
+                and obj.gap <= rules.standstill_gap_m + QUEUE_SLACK_M):
+            return True
+    return False
+
+
 #: how cautious each speed action is: System II answering with a higher one is what the gate guards against
 CAUTION = {MetaAction.AC: 0, MetaAction.IDLE: 1, MetaAction.DC: 2, MetaAction.STOP: 3}
 
@@ -157,6 +174,11 @@ def check(action: MetaAction, confidence: float | None, scene: SceneDescription,
     constraints are checked). ``gate.doubt`` says which confidence is held against ``gate.min_confidence``."""
     reasons = hard_constraint_failures(action, scene, rules, gate, v_max)
     waited = scene.ego.waiting_s
+    if action in _WAITING and waited >= rules.patience_s and not explained_wait(scene, rules):
+        # a confident System I can stand forever where the rules' bounded waiting would go on; a red light or a
+        # queue explains a long wait, anything else is System II's to end (a deadlock is what it ends)
+        reasons.append(f"I have waited {waited:.0f} s with no red light, stop sign or standing queue ahead to "
+                       "explain it")
     if gate.doubt == "caution" and probs is not None and action in _WAITING and waited >= rules.patience_s:
         # a wait long enough for the rules' own bounded waiting to reconsider it: doubt about going on waiting
         # is what can leave the ego blocked, so it is escalated too

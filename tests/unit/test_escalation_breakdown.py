@@ -32,3 +32,15 @@ def test_escalations_are_counted_by_check_and_by_answer(tmp_path):
     assert "| confidence + leader | 1 | 14.3% |" in lines and "| junction right of way | 1 | 14.3% |" in lines
     assert "| more cautious | 3 | 42.9% |" in lines and "| the same | 1 | 14.3% |" in lines
     assert "| less cautious | 0 | 0.0% |" in lines
+
+
+def test_every_sentence_of_the_gate_has_its_kind():
+    sentences = {
+        "I have waited 20 s with no red light, stop sign or standing queue ahead to explain it": "unexplained wait",
+        "yellow light tl 30.0 m ahead, where a comfortable stop is still possible from 6.0 m/s: IDLE would not stop":
+            "yellow light",
+        "pedestrian p2 about to cross my path where they have the right of way, 9.0 m ahead, inside the 12.0 m "
+        "needed to stop from 6.0 m/s": "pedestrian",
+        "red light B 6.0 m ahead, inside the 9.0 m needed to stop from 6.0 m/s": "red light",
+    }
+    assert {s: breakdown.kind_of(s) for s in sentences} == sentences

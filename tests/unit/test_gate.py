@@ -145,13 +145,32 @@ def test_doubt_between_two_safe_speeds_is_not_doubt_about_braking():
 
 def test_doubt_about_waiting_on_is_escalated_once_the_ego_has_waited_the_patience():
     torn = {AC: 0.38, IDLE: 0.0, DC: 0.0, STOP: 0.62}
-    standing = scene(speed=0.0, target=0.0)
+    standing = scene(light(2.0), speed=0.0, target=0.0)  # a red light: the wait itself is explained
     assert not check(STOP, 0.62, standing, RULES, GATE, 8.3, torn).escalate  # a STOP passes while moving on
     standing.ego.waiting_s = RULES.patience_s
     verdict = check(STOP, 0.62, standing, RULES, GateSettings(min_confidence=0.7), 8.3, torn)
     assert verdict.reasons == ("System I's confidence that waiting longer is called for, after 8 s, 0.62, is "
                                "under 0.7",)
     assert not check(STOP, 0.62, standing, RULES, GATE, 8.3, torn).escalate  # sure enough at 0.6
+
+
+def test_a_long_wait_the_scene_does_not_explain_is_escalated_however_sure_system_i_is():
+    sure = {AC: 0.01, IDLE: 0.0, DC: 0.01, STOP: 0.98}
+    bare = scene(waiting_at_zebra(6.0, RightOfWay.EGO), speed=0.0, target=0.0)
+    bare.ego.waiting_s = RULES.patience_s - 1.0
+    assert not check(STOP, 0.98, bare, RULES, GATE, 8.3, sure).escalate  # not yet the patience
+    bare.ego.waiting_s = 20.0
+    verdict = check(STOP, 0.98, bare, RULES, GATE, 8.3, sure)
+    assert verdict.reasons == ("I have waited 20 s with no red light, stop sign or standing queue ahead to explain "
+                               "it",)
+    assert check(DC, 0.98, bare, RULES, GATE, 8.3, sure).escalate
+    for reason in (light(2.0), light(2.0, "yellow"), leader(2.0)):
+        explained = scene(reason, speed=0.0, target=0.0)
+        explained.ego.waiting_s = 20.0
+        assert not check(STOP, 0.98, explained, RULES, GATE, 8.3, sure).escalate, reason.category
+    moving_on = scene(leader(2.0, speed=3.0), speed=0.0, target=0.0)
+    moving_on.ego.waiting_s = 20.0
+    assert check(STOP, 0.98, moving_on, RULES, GATE, 8.3, sure).escalate  # the leader drives off: no queue
 
 
 class _Proposer:
