@@ -57,3 +57,4 @@ nav:
       - "The gate's doubt": results/gate-doubt.md
       - System I behind the gate on the real networks: results/gate-realworld.md
       - "The SSM device's cost": results/ssm-overhead.md
+      - The Analytic Process on every case: results/teacher.md
