@@ -227,6 +227,9 @@ class GateSettings(BaseModel):
                                "is not escalated); action, its probability of the action it proposed")
     ttc_s: float = Field(2.0, ge=0, description="escalate an action that keeps speed with a time to collision under "
                                                 "this [s]")
+    wait_recheck_s: float = Field(
+        2.0, ge=0, description="once System II has answered that a wait the scene does not explain goes on, ask it "
+                               "again only after this much more waiting (how late the end of such a wait is seen) [s]")
     learn: bool = Field(True, description="store System II's answers to escalated frames in the memory bank after "
                                           "the run (online relabelling)")
 

@@ -168,13 +168,17 @@ def cautious_enough(action: MetaAction, probs: dict[MetaAction, float]) -> float
 
 
 def check(action: MetaAction, confidence: float | None, scene: SceneDescription, rules: RulesSettings,
-          gate: GateSettings, v_max: float, probs: dict[MetaAction, float] | None = None) -> GateVerdict:
+          gate: GateSettings, v_max: float, probs: dict[MetaAction, float] | None = None,
+          wait_confirmed_s: float | None = None) -> GateVerdict:
     """The gate's verdict on System I proposing ``action`` with ``confidence``, its calibrated probability, and
     ``probs``, its distribution over the actions (None for either: the model gave none, and only the hard
-    constraints are checked). ``gate.doubt`` says which confidence is held against ``gate.min_confidence``."""
+    constraints are checked). ``gate.doubt`` says which confidence is held against ``gate.min_confidence``.
+    ``wait_confirmed_s``: how long the ego had waited when System II last answered that this wait goes on (it
+    is asked again ``gate.wait_recheck_s`` later)."""
     reasons = hard_constraint_failures(action, scene, rules, gate, v_max)
     waited = scene.ego.waiting_s
-    if action in _WAITING and waited >= rules.patience_s and not explained_wait(scene, rules):
+    recheck = wait_confirmed_s is None or waited - wait_confirmed_s >= gate.wait_recheck_s
+    if action in _WAITING and waited >= rules.patience_s and recheck and not explained_wait(scene, rules):
         # a confident System I can stand forever where the rules' bounded waiting would go on; a red light or a
         # queue explains a long wait, anything else is System II's to end (a deadlock is what it ends)
         reasons.append(f"I have waited {waited:.0f} s with no red light, stop sign or standing queue ahead to "

@@ -9,7 +9,7 @@ from typing import cast
 from leapad_service.config import Settings
 from leapad_service.decision.analytic.agent import AnalyticAgent
 from leapad_service.decision.gate import check
-from leapad_service.schemas import CaseSpec, Decision, Observation, SceneDescription
+from leapad_service.schemas import CaseSpec, Decision, MetaAction, Observation, SceneDescription
 from leapad_service.sim.agent import Agent
 
 
@@ -27,11 +27,14 @@ class GatedAgent:
         self.system2 = system2 or AnalyticAgent(settings)
         self.name = system1.name
         self._rules, self._gate, self._v_max = settings.analytic.rules, settings.gate, settings.v_max
+        #: the ego's waiting time when System II last answered that the current wait goes on
+        self._wait_confirmed_s: float | None = None
 
     def reset(self, case: CaseSpec) -> None:
         """Reset both processes for a new episode."""
         self.system1.reset(case)
         self.system2.reset(case)
+        self._wait_confirmed_s = None
 
     def close(self) -> None:
         """Close both processes."""
@@ -50,11 +53,16 @@ class GatedAgent:
         scene = proposal.scene
         if scene is None or proposal.fallback:  # nothing to check, or a fallback (the rules) already answered
             return proposal
+        waited = scene.ego.waiting_s
+        if self._wait_confirmed_s is not None and waited < self._wait_confirmed_s:
+            self._wait_confirmed_s = None  # the ego drove since: a new wait
         verdict = check(proposal.action, proposal.confidence, scene, self._rules, self._gate, self._v_max,
-                        proposal.action_probs)
+                        proposal.action_probs, self._wait_confirmed_s)
         if not verdict.escalate:
             return proposal
         decision = self.system2.decide_scene(scene)
+        if waited >= self._rules.patience_s and decision.action in (MetaAction.DC, MetaAction.STOP):
+            self._wait_confirmed_s = waited
         reasons = "; ".join(verdict.reasons)
         decision.reasoning = (f"Escalated to System II ({reasons}); System I had proposed {proposal.action.value}."
                               f"\n{decision.reasoning}")

@@ -171,6 +171,24 @@ def test_a_long_wait_the_scene_does_not_explain_is_escalated_however_sure_system
     moving_on = scene(leader(2.0, speed=3.0), speed=0.0, target=0.0)
     moving_on.ego.waiting_s = 20.0
     assert check(STOP, 0.98, moving_on, RULES, GATE, 8.3, sure).escalate  # the leader drives off: no queue
+    # System II said 1 s ago that the wait goes on: asked again only gate.wait_recheck_s (2 s) after that
+    assert not check(STOP, 0.98, bare, RULES, GATE, 8.3, sure, wait_confirmed_s=19.0).escalate
+    assert check(STOP, 0.98, bare, RULES, GATE, 8.3, sure, wait_confirmed_s=18.0).escalate
+
+
+def test_the_gated_agent_asks_system_ii_again_about_a_confirmed_wait_only_after_the_recheck_time():
+    crossing = scene(pedestrian(4.0), speed=0.0, target=0.0)  # someone on the crossing: the rules wait too
+    proposal = Decision(action=STOP, scene=crossing, confidence=0.98, action_probs={STOP: 0.98, AC: 0.02},
+                        backend="heuristic")
+    agent = GatedAgent(_Proposer(proposal), Settings())
+    asked = []
+    for waited in (10.0, 10.5, 11.5, 12.0, 12.5, 3.0):
+        crossing.ego.waiting_s = waited
+        decision = agent.decide_scene(crossing)
+        asked.append(decision.escalated)
+        if decision.escalated:
+            assert decision.action in (DC, STOP) and "I have waited" in decision.escalation
+    assert asked == [True, False, False, True, False, False]  # 3 s: a new wait, not yet the patience
 
 
 class _Proposer:
