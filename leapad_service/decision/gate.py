@@ -36,7 +36,7 @@ _MOVING = 0.1  #: [m/s] below this a road user is taken as standing
 QUEUE_SLACK_M = 3.0
 
 #: what a standing ego's waiting is made of: either keeps it where it is
-_WAITING = (MetaAction.DC, MetaAction.STOP)
+WAITING = (MetaAction.DC, MetaAction.STOP)
 
 #: actions that keep or gain speed: the only ones a hard constraint can veto
 _PRESSING = (MetaAction.AC, MetaAction.IDLE, MetaAction.LCL, MetaAction.LCR)
@@ -178,15 +178,15 @@ def check(action: MetaAction, confidence: float | None, scene: SceneDescription,
     reasons = hard_constraint_failures(action, scene, rules, gate, v_max)
     waited = scene.ego.waiting_s
     recheck = wait_confirmed_s is None or waited - wait_confirmed_s >= gate.wait_recheck_s
-    if action in _WAITING and waited >= rules.patience_s and recheck and not explained_wait(scene, rules):
+    if action in WAITING and waited >= rules.patience_s and recheck and not explained_wait(scene, rules):
         # a confident System I can stand forever where the rules' bounded waiting would go on; a red light or a
         # queue explains a long wait, anything else is System II's to end (a deadlock is what it ends)
         reasons.append(f"I have waited {waited:.0f} s with no red light, stop sign or standing queue ahead to "
                        "explain it")
-    if gate.doubt == "caution" and probs is not None and action in _WAITING and waited >= rules.patience_s:
+    if gate.doubt == "caution" and probs is not None and action in WAITING and waited >= rules.patience_s:
         # a wait long enough for the rules' own bounded waiting to reconsider it: doubt about going on waiting
         # is what can leave the ego blocked, so it is escalated too
-        sure = sum(probs.get(a, 0.0) for a in _WAITING)
+        sure = sum(probs.get(a, 0.0) for a in WAITING)
         if sure < gate.min_confidence:
             reasons.append(f"System I's confidence that waiting longer is called for, after {waited:.0f} s, "
                            f"{sure:.2f}, is under {gate.min_confidence:g}")

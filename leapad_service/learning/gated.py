@@ -8,8 +8,8 @@ from typing import cast
 
 from leapad_service.config import Settings
 from leapad_service.decision.analytic.agent import AnalyticAgent
-from leapad_service.decision.gate import check
-from leapad_service.schemas import CaseSpec, Decision, MetaAction, Observation, SceneDescription
+from leapad_service.decision.gate import WAITING, check
+from leapad_service.schemas import CaseSpec, Decision, Observation, SceneDescription
 from leapad_service.sim.agent import Agent
 
 
@@ -61,7 +61,7 @@ class GatedAgent:
         if not verdict.escalate:
             return proposal
         decision = self.system2.decide_scene(scene)
-        if waited >= self._rules.patience_s and decision.action in (MetaAction.DC, MetaAction.STOP):
+        if waited >= self._rules.patience_s and decision.action in WAITING:
             self._wait_confirmed_s = waited
         reasons = "; ".join(verdict.reasons)
         decision.reasoning = (f"Escalated to System II ({reasons}); System I had proposed {proposal.action.value}."

@@ -242,3 +242,9 @@ def test_temperature_scaling_fits_an_overconfident_model():
     assert expected_calibration_error(logits, labels, t) < expected_calibration_error(logits, labels) / 3
     assert softmax(np.zeros(4)).tolist() == [0.25] * 4
     assert fit_temperature(np.zeros((0, 4)), np.zeros(0, dtype=int)) == 1.0
+
+
+@pytest.mark.parametrize("value", [float("nan"), -1.0, "soon"])
+def test_a_recheck_time_that_is_not_a_non_negative_number_is_refused(value):
+    with pytest.raises(ValueError, match="wait_recheck_s"):
+        GateSettings(wait_recheck_s=value)
