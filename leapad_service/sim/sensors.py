@@ -9,6 +9,8 @@ steps only; static network facts (lane shapes, foes, crossing points) are cached
 
 from __future__ import annotations
 
+import math
+
 from leapad_service.config import Settings
 from leapad_service.schemas import (
     JunctionFoe,
@@ -25,7 +27,7 @@ from leapad_service.schemas import (
 from leapad_service.sim.conflicts import topology_foes
 from leapad_service.sim.geometry import ONCOMING_HEADING, relative_angle
 from leapad_service.sim.lanes import LaneCache
-from leapad_service.sim.path_overlap import PathLine, in_path
+from leapad_service.sim.path_overlap import ONCOMING_RANGE_M, STANDING_SPEED, PathLine, in_path
 from leapad_service.sim.sumo_api import libsumo
 from leapad_service.sim.sumo_ids import STOP_STATES, edge_of, is_internal
 
@@ -335,7 +337,12 @@ class Sensors:
         """A vehicle off the path's lanes whose footprint overlaps the path, standing (it stopped after its link
         crossed the ego's, on a lane drawn over the ego's) or coming towards the ego close ahead (a long one
         finishing its turn): measure it along the path, as a leader (:func:`.path_overlap.in_path`)."""
-        off_lanes = [o for o in objects if o.route_distance is None and o.category is not ObjectCategory.PEDESTRIAN]
+        # A moving one counts only within ONCOMING_RANGE_M along the path, which is never shorter than the straight
+        # line from the ego's front: the others need no path geometry at all.
+        ex, ey = libsumo.vehicle.getPosition(self.ego)
+        off_lanes = [o for o in objects if o.route_distance is None and o.category is not ObjectCategory.PEDESTRIAN
+                     and (o.speed < STANDING_SPEED
+                          or math.hypot(o.x - ex, o.y - ey) <= ONCOMING_RANGE_M + o.length + o.width + 2.0)]
         if not off_lanes:
             return
         path = PathLine([(self.lanes.shape(lane), start) for lane, start in sorted(offsets.items(),
