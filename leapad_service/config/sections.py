@@ -257,6 +257,11 @@ class ServicesSettings(BaseModel):
     combined: bool = Field(True, description="with a scene service: one scene+decide call to the decider")
     max_body_bytes: int = Field(4_000_000, gt=0, description="largest request a service and reply the loop accept")
     workers: int = Field(1, ge=1, description="`leapad serve`: worker processes per service")
+    max_batch: int = Field(32, ge=1, description="the heuristic service decides up to this many requests in "
+                                                 "flight in one model pass (1: one by one)")
+    batch_wait_ms: float = Field(0.0, ge=0, le=100, description="the heuristic service waits this long for a "
+                                                                "batch to fill (0: never; a request waits only "
+                                                                "for the batch before it)")
     host: str = "127.0.0.1"
     scene_port: int = 8101
     heuristic_port: int = 8102

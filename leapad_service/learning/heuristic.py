@@ -129,10 +129,23 @@ class HeuristicAgent:
     def decide_scene(self, scene: SceneDescription) -> Decision:
         """Decide on an already described scene (what the heuristic service receives). An ensemble averages its
         members' action probabilities (and attention, for the explanation)."""
-        hits = self.retrieve(scene)
+        return self.decide_scenes([scene])[0]
+
+    def decide_scenes(self, scenes: list[SceneDescription]) -> list[Decision]:
+        """Decide on several scenes in one pass of the model (the heuristic service's batches); each decision
+        is the one :meth:`decide_scene` makes on its scene alone."""
+        if not scenes:
+            return []
+        hits = self.retrieve_many(scenes)
+        codes = [m.net.encode(**scene_arrays(scenes, m.vocab, self.mode)) for m in self.members]
+        p_model, attention = self.probabilities(codes, hits)
+        return [self._decision(scene, found, p, att[:len(found)], close)
+                for scene, found, p, att, close in zip(scenes, hits, p_model, attention,
+                                                       self.closest(codes[0], scenes), strict=True)]
+
+    def _decision(self, scene: SceneDescription, hits: list[tuple[int, float]], p_model: np.ndarray,
+                  attention: np.ndarray, close: tuple[np.ndarray, np.ndarray]) -> Decision:
         rows = [r for r, _ in hits]
-        p_model, attention = self.probabilities(scene, hits)
-        close = self.closest(scene)
         mixed = mix(p_model, self.memory.decisions[close[0]], close[1], self._applies(close[0], scene), self.mix)
         probs = mixed.probs
         action, alone = ACTIONS[int(probs.argmax())], ACTIONS[int(p_model.argmax())]
@@ -146,27 +159,29 @@ class HeuristicAgent:
         decision.objects = [obj.id] if obj else []
         return decision
 
-    def closest(self, scene: SceneDescription) -> tuple[np.ndarray, np.ndarray]:
-        """(rows, cosines) of the ``shots`` memories closest to ``scene`` by the model's own encoding of the
-        structured scenes, most similar first (none at 0 shots or with the mix off)."""
+    def closest(self, codes: np.ndarray, scenes: list[SceneDescription]) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Per scene, (rows, cosines) of the ``shots`` memories closest to it by the model's own encoding of the
+        structured scenes (``codes``: the first member's, B x hidden), most similar first (none at 0 shots or
+        with the mix off)."""
         k = min(self.shots, len(self.memory))
         if k == 0 or (self.mix.weight <= 0 and self.mix.correction_weight <= 0):
-            return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.float32)
-        m = self.members[0]
-        query = unit_rows(m.net.encode(**scene_arrays([scene], m.vocab, self.mode)))[0]
-        sims = self.units @ query
-        top = np.argpartition(-sims, k - 1)[:k] if k < len(sims) else np.arange(len(sims))
-        top = top[np.argsort(-sims[top], kind="stable")]
-        fixes: np.ndarray | list[int] = (np.flatnonzero(self._applies(np.flatnonzero(self.corrected), scene))
-                                         if self.corrected.any() else [])
-        if len(fixes):
-            # corrections are few among many look-alikes: the closest one made for such a scene always takes part
-            # in the vote, where equally close ordinary memories would otherwise fill the k places
-            fixes = np.flatnonzero(self.corrected)[fixes]
-            best = int(fixes[np.argmax(sims[fixes])])
-            if best not in top:
-                top = np.append(top, best)
-        return top, sims[top]
+            return [(np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.float32)) for _ in scenes]
+        sims_all = unit_rows(codes) @ self.units.T
+        out = []
+        for scene, sims in zip(scenes, sims_all, strict=True):
+            top = np.argpartition(-sims, k - 1)[:k] if k < len(sims) else np.arange(len(sims))
+            top = top[np.argsort(-sims[top], kind="stable")]
+            fixes: np.ndarray | list[int] = (np.flatnonzero(self._applies(np.flatnonzero(self.corrected), scene))
+                                             if self.corrected.any() else [])
+            if len(fixes):
+                # corrections are few among many look-alikes: the closest one made for such a scene always takes
+                # part in the vote, where equally close ordinary memories would otherwise fill the k places
+                fixes = np.flatnonzero(self.corrected)[fixes]
+                best = int(fixes[np.argmax(sims[fixes])])
+                if best not in top:
+                    top = np.append(top, best)
+            out.append((top, sims[top]))
+        return out
 
     def _applies(self, rows: np.ndarray, scene: SceneDescription) -> np.ndarray:
         """Which of ``rows`` are corrections made for a scene like this one: besides the encoding's closeness, the
@@ -177,19 +192,30 @@ class HeuristicAgent:
 
     def retrieve(self, scene: SceneDescription) -> list[tuple[int, float]]:
         """The top-k memories for ``scene``: (row in the memory set, similarity)."""
-        return self.memory.neighbours(self._embed(scene_key(scene, self.key)), self.shots)
+        return self.retrieve_many([scene])[0]
 
-    def probabilities(self, scene: SceneDescription, hits: list[tuple[int, float]]) -> tuple[np.ndarray, np.ndarray]:
-        """The action probabilities (in ``ACTIONS`` order) and the attention over ``hits``, averaged over the
-        members."""
-        rows = [r for r, _ in hits]
-        scores = np.asarray([s for _, s in hits], dtype=np.float32)
-        probs = np.zeros(len(ACTIONS), dtype=np.float64)
-        attention = np.zeros(len(rows), dtype=np.float64)
-        for m in self.members:
-            logits, att = m.net.forward(scene_arrays([scene], m.vocab, self.mode), m.codes[rows],
-                                        m.memory.decisions[rows], scores)
-            probs += softmax(logits, m.temperature).reshape(-1)
+    def retrieve_many(self, scenes: list[SceneDescription]) -> list[list[tuple[int, float]]]:
+        """:meth:`retrieve` for each of ``scenes``, their texts embedded in one call of the encoder."""
+        vectors = self._embed.many([scene_key(scene, self.key) for scene in scenes])
+        return [self.memory.neighbours(vector, self.shots) for vector in vectors]
+
+    def probabilities(self, codes: list[np.ndarray],
+                      hits: list[list[tuple[int, float]]]) -> tuple[np.ndarray, np.ndarray]:
+        """The action probabilities (B x 4, in ``ACTIONS`` order) and the attention over each scene's ``hits``
+        (B x k, zero past a scene's own hits), averaged over the members; ``codes``: each member's encoding
+        of the scenes (B x hidden)."""
+        k = max((len(found) for found in hits), default=0)
+        idx = np.zeros((len(hits), k), dtype=np.int64)
+        scores = np.zeros((len(hits), k), dtype=np.float32)
+        present = np.zeros((len(hits), k), dtype=np.float32)
+        for i, found in enumerate(hits):
+            for j, (row, score) in enumerate(found):
+                idx[i, j], scores[i, j], present[i, j] = row, score, 1.0
+        probs = np.zeros((len(hits), len(ACTIONS)), dtype=np.float64)
+        attention = np.zeros((len(hits), k), dtype=np.float64)
+        for m, h in zip(self.members, codes, strict=True):
+            logits, att = m.net.forward(h, m.codes[idx], m.memory.decisions[idx], scores, present)
+            probs += softmax(logits, m.temperature)
             attention += att
         return probs / len(self.members), attention / len(self.members)
 

@@ -1,7 +1,8 @@
 """The Heuristic Process's model in NumPy for the 2 Hz decision path.
 
-One decision is a batch of one: PyTorch's per-module dispatch then costs more than the arithmetic, so the
-trained weights are copied into arrays and the same forward pass is written out here (the tests check it
+A decision is a batch of one, or of the few requests a service has in flight: PyTorch's per-module dispatch
+then costs more than the arithmetic, so the trained weights are copied into arrays and the same forward pass
+is written out here (the tests check it
 matches :class:`~leapad_service.learning.model.HeuristicNet` to float precision).
 """
 
@@ -42,21 +43,24 @@ class NumpyHeuristic:
         words = np.where(present.any(axis=1, keepdims=True), words, 0.0)
         return _relu(self._lin("encoder.mix.0", np.concatenate([pooled, e, words], axis=-1)))
 
-    def forward(self, scene: dict[str, np.ndarray], encoded: np.ndarray, decisions: np.ndarray,
-                scores: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """One scene (arrays with a batch axis of 1) and its k memories' encodings (k x hidden), decisions (k)
-        and similarities (k) -> (logits 4, attention k)."""
-        h = self.encode(scene["objects"], scene["mask"], scene["ego"], scene["tokens"])[0]
-        k = len(decisions)
+    def forward(self, h: np.ndarray, encoded: np.ndarray, decisions: np.ndarray, scores: np.ndarray,
+                present: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """A batch of scenes' encodings ``h`` (B x hidden, from :meth:`encode`) and their k memories' encodings
+        (B x k x hidden), decisions (B x k), similarities (B x k) and presence (B x k, 0 for a padded place)
+        -> (logits B x 4, attention B x k), as HeuristicNet.forward."""
+        b, k = present.shape
         if k == 0:
-            ctx, attention, have = np.zeros_like(h), np.zeros(0, dtype=np.float32), 0.0
+            ctx, attention = np.zeros_like(h), np.zeros((b, 0), dtype=np.float32)
+            have = np.zeros((b, 1), dtype=np.float32)
         else:
             dec = self.p["decision.weight"][decisions]
-            m = _relu(self._lin("memory.0", np.concatenate([encoded, dec, scores[:, None]], axis=-1)))
+            m = _relu(self._lin("memory.0", np.concatenate([encoded, dec, scores[..., None]], axis=-1)))
             q = h @ self.p["query.weight"].T
-            logits = m @ q / self.hidden**0.5
-            attention = np.exp(logits - logits.max())
-            attention /= attention.sum()
-            ctx, have = attention @ m, 1.0
-        x = np.concatenate([h, ctx, [have]]).astype(np.float32)
+            logits = np.einsum("bkh,bh->bk", m, q) / self.hidden**0.5
+            logits = np.where(present > 0, logits, -1e4)
+            attention = np.exp(logits - logits.max(axis=1, keepdims=True))
+            attention = attention / attention.sum(axis=1, keepdims=True) * present
+            ctx = np.einsum("bk,bkh->bh", attention, m)
+            have = (present.sum(axis=1, keepdims=True) > 0).astype(np.float32)
+        x = np.concatenate([h, ctx, have], axis=-1).astype(np.float32)
         return self._lin("head.2", _relu(self._lin("head.0", x))), attention

@@ -78,12 +78,17 @@ class EmbeddingCache:
         self._vectors: dict[str, np.ndarray] = {}
 
     def __call__(self, text: str) -> np.ndarray:
-        vec = self._vectors.get(text)
-        if vec is None:
-            if len(self._vectors) >= EMBEDDING_CACHE_LIMIT:
+        """The vector of ``text``."""
+        return self.many([text])[0]
+
+    def many(self, texts: list[str]) -> list[np.ndarray]:
+        """The vectors of ``texts``, the ones not cached yet embedded in one call of the encoder."""
+        missing = list(dict.fromkeys(t for t in texts if t not in self._vectors))
+        if missing:
+            if len(self._vectors) + len(missing) > EMBEDDING_CACHE_LIMIT:
                 self._vectors.clear()
-            vec = self._vectors[text] = self.encoder.encode([text])[0]
-        return vec
+            self._vectors.update(zip(missing, self.encoder.encode(missing), strict=True))
+        return [self._vectors[t] for t in texts]
 
     def clear(self) -> None:
         """Forget every cached vector."""

@@ -1,7 +1,8 @@
-"""OpenAPI documentation of request bodies that endpoints read and validate themselves."""
+"""OpenAPI documentation of the hot endpoints, which are answered in front of FastAPI (:mod:`.fast_paths`)."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 from fastapi import FastAPI
@@ -11,10 +12,19 @@ from pydantic.json_schema import models_json_schema
 _REF = "#/components/schemas/{model}"
 
 
-def document_bodies(app: FastAPI, bodies: dict[str, type[BaseModel]]) -> None:
-    """Show ``bodies`` (path -> model of its POST body) in ``app``'s OpenAPI document.
+@dataclass(frozen=True)
+class HotRoute:
+    """What the document says of one hot POST endpoint."""
 
-    The endpoints take the raw request (to validate the JSON in one pass), so FastAPI cannot see the model.
+    request: type[BaseModel]
+    reply: type[BaseModel]
+    summary: str
+
+
+def document_routes(app: FastAPI, routes: dict[str, HotRoute]) -> None:
+    """Show ``routes`` (path -> its request and reply models) in ``app``'s OpenAPI document.
+
+    FastAPI never sees these endpoints (they are answered before it), so their operations are added here.
     """
     generate = app.openapi
 
@@ -22,14 +32,22 @@ def document_bodies(app: FastAPI, bodies: dict[str, type[BaseModel]]) -> None:
         if app.openapi_schema is not None:
             return app.openapi_schema
         doc = generate()
-        refs, defs = models_json_schema([(m, "validation") for m in bodies.values()], ref_template=_REF)
+        models = {m for r in routes.values() for m in (r.request, r.reply)}
+        refs, defs = models_json_schema([(m, "validation") for m in sorted(models, key=lambda m: m.__name__)],
+                                        ref_template=_REF)
         schemas = doc.setdefault("components", {}).setdefault("schemas", {})
         for name, schema in defs.get("$defs", {}).items():
             schemas.setdefault(name, schema)
-        for path, model in bodies.items():
-            operation = doc["paths"][path]["post"]
-            operation["requestBody"] = {"required": True,
-                                        "content": {"application/json": {"schema": refs[(model, "validation")]}}}
+        for path, route in routes.items():
+            reply = {"content": {"application/json": {"schema": refs[(route.reply, "validation")]}}}
+            doc.setdefault("paths", {})[path] = {"post": {
+                "summary": route.summary,
+                "requestBody": {"required": True,
+                                "content": {"application/json": {"schema": refs[(route.request, "validation")]}}},
+                "responses": {"200": {"description": "the answer", **reply},
+                              "413": {"description": "request body over the limit"},
+                              "422": {"description": "the body is not valid JSON of the request's schema"}},
+            }}
         app.openapi_schema = doc
         return doc
 

@@ -13,7 +13,7 @@ from leapad_service.config import MemorySettings, Settings
 from leapad_service.evaluation.accumulate import accumulate
 from leapad_service.learning.heuristic import HeuristicAgent
 from leapad_service.learning.inference import NumpyHeuristic
-from leapad_service.learning.memory_set import MemorySet, evenly_spaced
+from leapad_service.learning.memory_set import MemorySet, evenly_spaced, scene_arrays
 from leapad_service.learning.train import (
     CHECKPOINT_VERSION,
     CheckpointError,
@@ -69,13 +69,15 @@ def test_numpy_inference_matches_the_torch_model(small_bank):
     for i in rows:
         hits = data.neighbours(data.vectors[i], 3)
         scene = {k: getattr(data, k)[i:i + 1] for k in ("objects", "mask", "ego", "tokens")}
-        idx = [r for r, _ in hits]
-        logits, att = net.forward(scene, codes[idx], data.decisions[idx], np.asarray([s for _, s in hits], np.float32))
-        mem = {k: torch.from_numpy(v) for k, v in data.memory_arrays([hits], 3).items()}
+        mem_arrays = data.memory_arrays([hits], 3)
+        idx = np.asarray([[r for r, _ in hits]])
+        logits, att = net.forward(net.encode(**scene), codes[idx], data.decisions[idx], mem_arrays["score"],
+                                  mem_arrays["present"])
+        mem = {k: torch.from_numpy(v) for k, v in mem_arrays.items()}
         with torch.inference_mode():
             t_logits, t_att = model({k: torch.from_numpy(v) for k, v in scene.items()}, mem)
-        np.testing.assert_allclose(logits, t_logits[0].numpy(), rtol=1e-4, atol=1e-4)
-        np.testing.assert_allclose(att, t_att[0].numpy()[: len(hits)], rtol=1e-4, atol=1e-5)
+        np.testing.assert_allclose(logits, t_logits.numpy(), rtol=1e-4, atol=1e-4)
+        np.testing.assert_allclose(att, t_att.numpy(), rtol=1e-4, atol=1e-5)
 
 
 def test_a_folder_of_checkpoints_is_an_ensemble_that_averages_its_members(small_bank):
@@ -86,14 +88,17 @@ def test_a_folder_of_checkpoints_is_an_ensemble_that_averages_its_members(small_
     def agent(path):
         return HeuristicAgent(Settings(memory={"url": bank.cfg.url}, heuristic={"model": str(path), "shots": 2}))
 
+    def codes(a, scene):
+        return [m.net.encode(**scene_arrays([scene], m.vocab, a.mode)) for m in a.members]
+
     ens, first, second = agent(root / "ens"), agent(root / "ens" / "seed0"), agent(root / "ens" / "seed1")
     assert len(ens.members) == 2 and ens.model_name.endswith("@seed0+seed1") and len(first.members) == 1
     differ = 0
     for sample in list(bank.iter_samples())[:30]:
-        hits = ens.retrieve(sample.scene)
-        p_ens, _ = ens.probabilities(sample.scene, hits)
-        p1, _ = first.probabilities(sample.scene, hits)
-        p2, _ = second.probabilities(sample.scene, hits)
+        hits = [ens.retrieve(sample.scene)]
+        p_ens, _ = ens.probabilities(codes(ens, sample.scene), hits)
+        p1, _ = first.probabilities(codes(first, sample.scene), hits)
+        p2, _ = second.probabilities(codes(second, sample.scene), hits)
         np.testing.assert_allclose(p_ens, (p1 + p2) / 2, rtol=1e-6)
         differ += not np.allclose(p1, p2, atol=1e-3)
         assert ens.decide_scene(sample.scene).model == ens.model_name
@@ -198,3 +203,21 @@ def test_adapt_on_any_place_gathers_its_memory_and_refuses_an_evaluated_memory_c
     assert banks["memory_cases"] == 1 and banks["evaluated_cases"] == 1 and banks["c"] is None
     assert banks["excluded_town"] == "pedestrian" and banks["a"] < bank.count()
     assert banks["b"] > banks["a"]  # the place's own memory was gathered and added
+
+
+@pytest.mark.slow
+def test_a_batch_of_scenes_gets_the_decisions_each_scene_gets_alone(small_bank):
+    bank, root = small_bank
+    train(bank, root / "batch", TrainConfig(epochs=2, seed=3, val_fraction=0.0))
+    agent = HeuristicAgent(Settings(memory={"url": bank.cfg.url}, heuristic={"model": str(root / "batch"), "shots": 3}))
+    scenes = [s.scene for s in list(bank.iter_samples())[:24]]
+    alone = [agent.decide_scene(scene) for scene in scenes]
+    together = agent.decide_scenes(scenes)
+    assert agent.decide_scenes([]) == []
+    assert len(together) == len(scenes)
+    for a, b in zip(alone, together, strict=True):
+        assert (a.action, a.memories, a.objects, a.memory_shares) == (b.action, b.memories, b.objects, b.memory_shares)
+        assert a.action_probs == pytest.approx(b.action_probs, abs=1e-3)
+        assert b.scene is not None and a.scene is not None and a.scene.text == b.scene.text
+    assert len({d.action for d in together}) > 1 or len({s.caption for s in scenes}) == 1
+    agent.close()

@@ -108,17 +108,17 @@ def test_dead_slow_or_garbage_deciders_fall_back_and_are_counted(constructed_cas
 
 def test_a_decider_killed_mid_episode_hands_over_to_the_analytic_service(constructed_cases, services):
     scene_url, analytic_url = services
-    app = analytic_app(Settings())
+    inner = analytic_app(Settings())
     served = {"n": 0}
-    doomed = Server(app)
 
-    @app.middleware("http")
-    async def die_after_20_decisions(request, call_next):
-        served["n"] += 1
-        if served["n"] >= 20:
-            doomed.server.should_exit = True  # the service goes down mid-episode
-        return await call_next(request)
+    async def die_after_20_decisions(scope, receive, send):
+        if scope["type"] == "http":
+            served["n"] += 1
+            if served["n"] >= 20:
+                doomed.server.should_exit = True  # the service goes down mid-episode
+        await inner(scope, receive, send)
 
+    doomed = Server(die_after_20_decisions)
     doomed.__enter__()
     out = drive(constructed_cases["signalized"], with_services(scene_url=scene_url, decider_url=doomed.url,
                                                                analytic_url=analytic_url), "service")
