@@ -23,7 +23,7 @@ from leapad_service.config import Settings
 from leapad_service.decision.analytic.rules import RuleReasoner
 from leapad_service.perception.scene import SceneBuilder
 from leapad_service.schemas import Decision, Observation, SceneDescription
-from leapad_service.services.batching import DecisionBatcher
+from leapad_service.services.batching import BatchStats, DecisionBatcher
 from leapad_service.services.fast_paths import FastPaths, Handler, parse
 from leapad_service.services.openapi import HotRoute, document_routes
 from leapad_service.services.wire import (
@@ -149,4 +149,11 @@ def heuristic_app(settings: Settings) -> FastPaths:
     async def decide(scene: SceneDescription, episode: str) -> Decision:
         return await batcher.decide(scene)
 
-    return _decider(_base("heuristic"), settings, decide)
+    app = _base("heuristic")
+
+    @app.get("/v1/batches", response_model=BatchStats)
+    def batches() -> BatchStats:
+        """How the decisions were batched since the service started (per worker process)."""
+        return batcher.stats
+
+    return _decider(app, settings, decide)

@@ -13,24 +13,27 @@ from __future__ import annotations
 import asyncio
 import logging
 from collections.abc import Callable
-from dataclasses import dataclass, field
+
+from pydantic import BaseModel, Field
 
 from leapad_service.schemas import Decision, SceneDescription
 
 log = logging.getLogger(__name__)
 
+#: turns of the event loop before a batch is taken: a request already received needs a few (its body read,
+#: parsed, validated) to reach the queue; each turn costs microseconds when nothing is waiting
+GATHER_TURNS = 4
 #: decides a batch of scenes, one decision per scene in the same order
 DecideMany = Callable[[list[SceneDescription]], list[Decision]]
 
 
-@dataclass
-class BatchStats:
+class BatchStats(BaseModel):
     """How the batches came out: the service's answer to "is batching doing anything"."""
 
     batches: int = 0
     decisions: int = 0
     largest: int = 0
-    sizes: dict[int, int] = field(default_factory=dict)  #: batch size -> how many batches had it
+    sizes: dict[int, int] = Field(default_factory=dict, description="batch size -> how many batches had it")
 
     def add(self, size: int) -> None:
         """Count one batch of ``size`` decisions."""
@@ -66,12 +69,13 @@ class DecisionBatcher:
     async def _drain(self) -> None:
         try:
             while self._pending:
+                for _ in range(GATHER_TURNS):
+                    await asyncio.sleep(0)
                 if self.wait_s > 0 and len(self._pending) < self.max_batch:
                     await asyncio.sleep(self.wait_s)
                 batch = self._pending[:self.max_batch]
                 del self._pending[:self.max_batch]
                 self._run(batch)
-                await asyncio.sleep(0)  # let the replies go out and the next requests queue
         finally:
             self._draining = False
 

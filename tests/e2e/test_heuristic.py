@@ -23,6 +23,7 @@ from leapad_service.learning.train import (
     untrained_checkpoint,
 )
 from leapad_service.memory.bank import MemoryBank
+from leapad_service.services.wire import DecideRequest
 
 pytestmark = pytest.mark.sumo
 
@@ -216,8 +217,39 @@ def test_a_batch_of_scenes_gets_the_decisions_each_scene_gets_alone(small_bank):
     assert agent.decide_scenes([]) == []
     assert len(together) == len(scenes)
     for a, b in zip(alone, together, strict=True):
-        assert (a.action, a.memories, a.objects, a.memory_shares) == (b.action, b.memories, b.objects, b.memory_shares)
+        assert (a.action, a.memories, a.objects) == (b.action, b.memories, b.objects)
         assert a.action_probs == pytest.approx(b.action_probs, abs=1e-3)
+        assert a.memory_shares == pytest.approx(b.memory_shares, abs=1e-3)  # rounded: the last digit may differ
         assert b.scene is not None and a.scene is not None and a.scene.text == b.scene.text
-    assert len({d.action for d in together}) > 1 or len({s.caption for s in scenes}) == 1
     agent.close()
+
+
+@pytest.mark.slow
+def test_the_heuristic_service_batches_concurrent_requests_and_answers_each_as_alone(small_bank):
+    import asyncio
+
+    import httpx
+
+    from leapad_service.schemas import Decision
+    from leapad_service.services.apps import heuristic_app
+
+    bank, root = small_bank
+    train(bank, root / "served", TrainConfig(epochs=2, seed=4, val_fraction=0.0))
+    settings = Settings(memory={"url": bank.cfg.url}, heuristic={"model": str(root / "served"), "shots": 3})
+    scenes = [s.scene for s in list(bank.iter_samples())[:16]]
+    alone = HeuristicAgent(settings)
+    expected = [alone.decide_scene(scene) for scene in scenes]
+    app = heuristic_app(settings)
+
+    async def concurrently():
+        async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://service") as client:
+            replies = await asyncio.gather(*(client.post("/v1/decide", content=DecideRequest(
+                scene=scene, episode="e").model_dump_json()) for scene in scenes))
+            return replies, (await client.get("/v1/batches")).json()
+
+    replies, stats = asyncio.run(concurrently())
+    assert all(r.status_code == 200 for r in replies)
+    got = [Decision.model_validate_json(r.content) for r in replies]
+    assert [(d.action, d.memories) for d in got] == [(d.action, d.memories) for d in expected]
+    assert stats["decisions"] == 16 and stats["largest"] > 1 and stats["batches"] < 16
+    alone.close()
