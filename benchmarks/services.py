@@ -11,7 +11,8 @@ services, one deciding one request at a time and one batching the requests in fl
 ``--in-flight`` clients (decisions/s, and whether every scene got the same decision from both). Then it drives
 the same case alternately embedded and through the services, in each service mode: the scene described in
 the loop and decided by the service (the default), the combined scene+decide call, and separate scene and
-decide calls; steps/s of each (best and median of the repeats) and their ratios. The load average is printed
+decide calls; steps/s of each (best and median of the repeats) and their ratios to embedded (of the medians,
+and the median of each repeat's own ratio, which a slow moment of the machine moves less). The load average is printed
 before and after: a ratio measured above 1.5 per CPU is reported as not a result. ``--json DIR`` writes the
 figures as lists of flat records (calls.json, batching.json, loop.json) for a results page.
 """
@@ -200,12 +201,16 @@ def main() -> None:
         for mode in ("loop scene", "combined", "separate"):
             best = max(rates[mode]) / max(rates["embedded"])
             median = statistics.median(rates[mode]) / statistics.median(rates["embedded"])
-            print(f"  service ({mode}) / embedded: best {best:.2f}, median {median:.2f} (target >= 0.8; {verdict})")
+            paired = statistics.median(a / b for a, b in zip(rates[mode], rates["embedded"], strict=True))
+            print(f"  service ({mode}) / embedded: best {best:.2f}, median {median:.2f}, median of the repeats' "
+                  f"ratios {paired:.2f} (target >= 0.8; {verdict})")
         for mode in modes:
             tables["loop"].append({
                 "mode": mode, "repeats": args.repeats, "best_steps_per_s": round(max(rates[mode]), 1),
                 "median_steps_per_s": round(statistics.median(rates[mode]), 1),
                 "median_ratio": round(statistics.median(rates[mode]) / statistics.median(rates["embedded"]), 3),
+                "paired_ratio": round(statistics.median(a / b for a, b in zip(rates[mode], rates["embedded"],
+                                                                              strict=True)), 3),
                 "same_ds": results[mode].ds == results["embedded"].ds, "fallbacks": results[mode].fallbacks,
                 "load_start": round(start_load, 2), "load_end": round(end_load, 2)})
         print(f"load average at end: {end_load:.2f}")
