@@ -14,7 +14,9 @@ the loop and decided by the service (the default), the combined scene+decide cal
 decide calls; steps/s of each (best and median of the repeats) and their ratios to embedded (of the medians,
 and the median of each repeat's own ratio, which a slow moment of the machine moves less). The load average is printed
 before and after: a ratio measured above 1.5 per CPU is reported as not a result. ``--json DIR`` writes the
-figures as lists of flat records (calls.json, batching.json, loop.json) for a results page.
+figures as lists of flat records (calls.json, batching.json, batching_model.json, loop.json) for a results
+page. With a model it also times the model's own cost per decision in the benchmark's process, one by one and
+in batches of ``--in-flight`` (no HTTP).
 """
 
 from __future__ import annotations
@@ -106,6 +108,29 @@ def busy(load_avg: float) -> bool:
     return load_avg > BUSY_LOAD_PER_CPU * (os.cpu_count() or 1)
 
 
+def in_process(settings: Settings, scenes: list, batch: int) -> dict[str, object]:
+    """The model's own cost per decision, in this process, deciding the scenes one by one and ``batch`` at a
+    time (best of 3 passes over them): what batching saves before any HTTP."""
+    from leapad_service.learning.heuristic import HeuristicAgent
+
+    agent = HeuristicAgent(settings)
+    agent.decide_scenes(scenes)  # the texts' embeddings cached, as in a long-running service
+    cost = {}
+    for size in (1, batch):
+        passes = []
+        for _ in range(3):
+            t = time.perf_counter()
+            for i in range(0, len(scenes), size):
+                agent.decide_scenes(scenes[i:i + size])
+            passes.append((time.perf_counter() - t) * 1000 / len(scenes))
+        cost[size] = min(passes)
+    agent.close()
+    print(f"  in this process: {cost[1]:.3f} ms a decision one by one, {cost[batch]:.3f} ms in batches of {batch} "
+          f"({cost[1] / cost[batch]:.2f}x)")
+    return {"service": "in process (no HTTP)", "ms_per_decision_batch_1": round(cost[1], 3),
+            f"ms_per_decision_batch_{batch}": round(cost[batch], 3), "ratio": round(cost[1] / cost[batch], 2)}
+
+
 def batched(bodies: list[bytes], in_flight: int, requests: int) -> list[dict[str, object]]:
     """Decisions/s of the one-by-one and the batched heuristic service from 1 and ``in_flight`` clients, and
     whether both decided every scene alike (one record per service)."""
@@ -144,7 +169,7 @@ def main() -> None:
     ap.add_argument("--case", default=str(CASE))
     ap.add_argument("--json", type=Path, help="folder to write the figures to, as JSON records")
     args = ap.parse_args()
-    tables: dict[str, list[dict[str, object]]] = {"calls": [], "batching": [], "loop": []}
+    tables: dict[str, list[dict[str, object]]] = {"calls": [], "batching": [], "batching_model": [], "loop": []}
     base = Settings()
     start_load = os.getloadavg()[0]
     print(f"load average at start: {start_load:.2f} on {os.cpu_count()} CPUs; {args.workers} worker(s)/service")
@@ -176,6 +201,8 @@ def main() -> None:
                                             "p99_ms": round(p99, 3)})
         if "heuristic" in procs:
             tables["batching"] = batched(decide, args.in_flight, args.requests)
+            model = Settings(heuristic={"model": args.model}, memory={"url": args.memory})
+            tables["batching_model"] = [in_process(model, scenes, args.in_flight)]
         scene_url, decider = f"http://127.0.0.1:{PORTS['scene']}", f"http://127.0.0.1:{PORTS['analytic']}"
         modes = {"embedded": (base, AnalyticAgent(base)),
                  "loop scene": (s := Settings(services={"decider_url": decider, "analytic_url": None}),
