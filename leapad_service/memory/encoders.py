@@ -3,8 +3,9 @@ endpoint, or the scene encoder trained on the bank (``memory/scene_encoder.py``)
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
-from typing import Protocol
+from typing import Any, Protocol
 
 import httpx
 import numpy as np
@@ -52,6 +53,22 @@ def incompatible_stack_message(exc: BaseException) -> str:
             f"{reason}); install the locked versions: pip install -r lock/run.txt")
 
 
+def _import_wordllama() -> Any:
+    """The wordllama package, imported without its side effect on logging: its ``__init__`` calls
+    ``logging.basicConfig(level=INFO)``, which gives the host's root logger a stderr handler and the INFO level
+    (every library's INFO records would then reach stderr, and a later ``basicConfig`` of the host would do
+    nothing)."""
+    root = logging.getLogger()
+    level, handlers = root.level, list(root.handlers)
+    import wordllama
+
+    root.setLevel(level)
+    for handler in root.handlers[:]:
+        if handler not in handlers:
+            root.removeHandler(handler)
+    return wordllama
+
+
 class WordLlamaEncoder:
     """The 256-d WordLlama model that ships inside the wordllama wheel; never downloads.
 
@@ -59,8 +76,8 @@ class WordLlamaEncoder:
     """
 
     def __init__(self, dim: int = 256) -> None:
-        import wordllama
-        from wordllama import WordLlama
+        wordllama = _import_wordllama()
+        WordLlama = wordllama.WordLlama  # noqa: N806 - the library's class
 
         if not 0 < dim <= 256:
             raise ValueError(f"WordLlama ships 256-d weights; dim must be 1..256, not {dim}")
