@@ -57,4 +57,5 @@ nav:
       - "The gate's doubt": results/gate-doubt.md
       - System I behind the gate on the real networks: results/gate-realworld.md
       - "The SSM device's cost": results/ssm-overhead.md
+      - "Service mode and batching": results/service-speed.md
       - The Analytic Process on every case: results/teacher.md
