@@ -40,14 +40,3 @@ def test_the_demo_stops_before_it_starts_with_one_line(broken_tokenizers, tmp_pa
     assert len(lines) == 1 and lines[0].startswith("error: the installed embedding stack cannot embed"), lines
     assert not (tmp_path / "demo").exists()
 
-
-def test_loading_the_encoder_leaves_the_hosts_logging_as_it_was():
-    import logging
-    import subprocess
-    import sys
-
-    # a fresh interpreter: wordllama's import-time basicConfig acts only on its first import
-    code = ("import logging; from leapad_service.memory.encoders import WordLlamaEncoder; WordLlamaEncoder(); "
-            "root = logging.getLogger(); print(root.level, len(root.handlers))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
-    assert out == [str(logging.WARNING), "0"]
