@@ -61,6 +61,7 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     │   ├── RunSetError (ValueError)              evaluation.run_sets: no results.json, mixed agents
     │   └── WorkerError (RuntimeError)            evaluation.worker_pool: the work raised in a worker
     └── ServiceError                              errors: base of the errors of services called
+        ├── BodyError                             services.fast_paths: a request a service refuses (4xx)
         ├── LLMError (RuntimeError)               decision.analytic.llm: endpoint failed, or reply unparsable
         └── ServiceReplyError (http.client.HTTPException)
                                                   services.transport: error status, or a body over the limit

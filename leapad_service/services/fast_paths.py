@@ -17,6 +17,8 @@ from typing import Any
 from fastapi import FastAPI
 from pydantic import BaseModel, ValidationError
 
+from leapad_service.errors import ServiceError
+
 log = logging.getLogger(__name__)
 
 Scope = MutableMapping[str, Any]
@@ -27,7 +29,7 @@ Send = Callable[[Message], Awaitable[None]]
 Handler = Callable[[bytes], Awaitable[bytes]]
 
 
-class BodyError(Exception):
+class BodyError(ServiceError):
     """A request the service refuses: the status and a JSON-able detail (never the request's own values)."""
 
     def __init__(self, status: int, detail: Any) -> None:
