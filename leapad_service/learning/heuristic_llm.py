@@ -10,6 +10,7 @@ import numpy as np
 from leapad_service.config import Settings
 from leapad_service.decision.analytic.rules import RuleReasoner
 from leapad_service.learning.features import ACTION_INDEX, ACTIONS
+from leapad_service.learning.lm.decode import Stream
 from leapad_service.learning.lm.runtime import LMRunner
 from leapad_service.learning.lm.shots import ShotIndex
 from leapad_service.learning.memory_mix import MixConfig, mix
@@ -19,6 +20,9 @@ from leapad_service.memory.bank import MemoryBank, SampleFilter
 from leapad_service.perception.scene import SceneBuilder
 from leapad_service.schemas import CaseSpec, Decision, Observation, SampleSource, SceneDescription
 
+#: episodes whose state (the KV cache of the last prompt, the rules fallback's) a service keeps; the least
+#: recent goes first
+EPISODE_STREAMS = 64
 #: the reason every unparsable reply's fallback starts with (the run summary counts them)
 PARSE_FAILURE = "unparsable heuristic-lm reply"
 
@@ -53,8 +57,22 @@ class LanguageModelHeuristicAgent:
         self.mix = MixConfig(close=hs.lm_correction_close, weight=0.0,
                              correction_weight=hs.correction_weight if hs.memory_mix else 0.0)
         self.scenes = SceneBuilder(settings.perception)
-        self.rules = RuleReasoner(settings.analytic.rules, settings.v_max, settings.scoring.stop_sign_zone_m)
+        self.settings = settings
+        self.rules = self._new_rules()
         self._embed = EmbeddingCache(self.encoder)
+        self._episodes: dict[str, tuple[Stream, RuleReasoner]] = {}
+
+    def _episode(self, episode: str) -> tuple[Stream, RuleReasoner]:
+        """The episode's decoding stream and rules fallback (stop signs it has served)."""
+        state = self._episodes.pop(episode, None) or (self.runner.decoder.new_stream(), self._new_rules())
+        self._episodes[episode] = state  # the most recent last: the least recent is dropped first
+        while len(self._episodes) > EPISODE_STREAMS:
+            self._episodes.pop(next(iter(self._episodes)))
+        return state
+
+    def _new_rules(self) -> RuleReasoner:
+        rs = self.settings
+        return RuleReasoner(rs.analytic.rules, rs.v_max, rs.scoring.stop_sign_zone_m)
 
     def reset(self, case: CaseSpec) -> None:
         """Forget the rules fallback's per-episode state."""
@@ -65,15 +83,19 @@ class LanguageModelHeuristicAgent:
         self.runner.close()
         self.encoder.close()
         self._embed.clear()
+        self._episodes.clear()
 
     def decide(self, observation: Observation) -> Decision:
         """Describe the scene, then decide on it."""
         return self.decide_scene(self.scenes.describe(observation))
 
-    def decide_scene(self, scene: SceneDescription) -> Decision:
-        """Retrieve k memories, prompt the model with them, parse its reply strictly."""
+    def decide_scene(self, scene: SceneDescription, episode: str | None = None) -> Decision:
+        """Retrieve k memories, prompt the model with them, parse its reply strictly. ``episode`` (a service
+        deciding for many) keeps each episode's decoding state apart, so one episode's prompt does not evict
+        the cached prefix of another's."""
         hits = self.memory.neighbours(self._embed(scene_key(scene, self.key)), self.shots) if self.shots else []
-        answer = self.runner.answer(scene.text, self.memory.shots(hits))
+        stream, rules = self._episode(episode) if episode is not None else (None, self.rules)
+        answer = self.runner.answer(scene.text, self.memory.shots(hits), stream)
         if answer.action is not None:
             used = ", ".join(f"#{s.memory_id} ({s.similarity:.2f})" for s in answer.shots_used) or "none"
             decision = Decision(action=answer.action, reasoning=f"{answer.reasoning}\nMemories: {used}.",
@@ -83,7 +105,7 @@ class LanguageModelHeuristicAgent:
             if probs is not None:
                 self._mix_corrections(decision, probs, hits, scene)
         else:
-            decision = self.rules.decide(scene)
+            decision = rules.decide(scene)
             decision.fallback = f"{PARSE_FAILURE}: {answer.error}: {answer.reply[:80]!r}" if answer.generation \
                 else f"heuristic-lm: {answer.error}"
         decision.scene = scene

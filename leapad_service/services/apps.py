@@ -5,14 +5,17 @@ The hot endpoints (``/v1/scene``, ``/v1/decide``, ``/v1/scene-decide``) are answ
 by the models' own serialisers. FastAPI serves the rest (``/health``, the OpenAPI document, which describes
 the hot endpoints too). CPU-bound work runs on the event loop, so a call does not hop to a thread;
 parallelism comes from ``leapad serve ... --workers N`` processes. The LLM decider blocks on the network,
-so it runs in threads. The heuristic service decides the requests in flight in batches (:mod:`.batching`).
+so it runs in threads. The heuristic service decides the requests in flight in batches (:mod:`.batching`) with
+the attention model, and one at a time in a thread with the language model, each episode's KV cache apart.
 """
 
 from __future__ import annotations
 
 import logging
+import threading
 from collections import OrderedDict
 from collections.abc import Awaitable, Callable
+from pathlib import Path
 
 from fastapi import FastAPI
 from fastapi.concurrency import run_in_threadpool
@@ -138,8 +141,14 @@ def analytic_app(settings: Settings) -> FastPaths:
 
 
 def heuristic_app(settings: Settings) -> FastPaths:
-    """Scene in, the Heuristic Process's decision out (retrieval from the bank plus the distilled model); the
-    scenes of concurrent requests are decided in batches of up to ``LEAPAD_SERVICES__MAX_BATCH``."""
+    """Scene in, the Heuristic Process's decision out. The model folder says which System I: a `leapad train`
+    checkpoint (or a folder of them) is the attention model, whose requests in flight are decided in batches
+    of up to ``LEAPAD_SERVICES__MAX_BATCH``; a Hugging Face folder (``config.json``, e.g. from `leapad
+    train-lm`) is the language model, which decides one request at a time in a thread, keeping each
+    episode's KV cache apart."""
+    app = _base("heuristic")
+    if is_language_model(settings.heuristic.model):
+        return _decider(app, settings, _language_model(settings))
     from leapad_service.learning.heuristic import HeuristicAgent
 
     agent = HeuristicAgent(settings)
@@ -149,11 +158,33 @@ def heuristic_app(settings: Settings) -> FastPaths:
     async def decide(scene: SceneDescription, episode: str) -> Decision:
         return await batcher.decide(scene)
 
-    app = _base("heuristic")
-
     @app.get("/v1/batches", response_model=BatchStats)
     def batches() -> BatchStats:
         """How the decisions were batched since the service started (per worker process)."""
         return batcher.stats
 
     return _decider(app, settings, decide)
+
+
+def is_language_model(model: str | None) -> bool:
+    """True for a Hugging Face model folder (the language-model System I), False for a `leapad train`
+    checkpoint or a folder of them."""
+    path = Path(model or "")
+    return (path / "config.json").is_file() and not (path / "checkpoint.json").is_file()
+
+
+def _language_model(settings: Settings) -> AsyncDecide:
+    from leapad_service.learning.heuristic_llm import LanguageModelHeuristicAgent
+
+    agent = LanguageModelHeuristicAgent(settings)
+    lock = threading.Lock()  # one model, one decision at a time; the event loop stays free meanwhile
+
+    def decide_now(scene: SceneDescription, episode: str) -> Decision:
+        with lock:
+            return agent.decide_scene(scene, episode)
+
+    async def decide(scene: SceneDescription, episode: str) -> Decision:
+        decision: Decision = await run_in_threadpool(decide_now, scene, episode)
+        return decision
+
+    return decide

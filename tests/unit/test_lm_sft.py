@@ -121,3 +121,53 @@ def test_a_scene_too_long_for_the_context_is_left_out_of_training_not_fatal(base
     assert too_long == sum(n > budget for n in lengths) == 1
     assert len(examples) + too_long == len(index)
     assert all(sum(label == -100 for label in labels) <= budget for _, labels in examples)
+
+
+def test_each_episode_keeps_its_own_prefix_cache_and_gets_the_same_replies(base, sft):
+    from leapad_service.chat_format.shots import messages
+    from leapad_service.learning.lm.prompt import prompt_ids
+    from leapad_service.learning.lm.shots import ShotIndex
+
+    bank, root = base
+    index = ShotIndex.from_bank(bank)
+    runner = LMRunner(root / "sft", "cpu")
+
+    def prompt(i):
+        hits = index.neighbours(index.vectors[i], 2, exclude_case=index.cases[i])
+        return prompt_ids(runner.tokenizer, messages(index.samples[i].scene_text, index.shots(hits),
+                                                     runner.system_prompt))
+
+    a, b = prompt(0), prompt(len(index) // 2)
+    decoder, alone = runner.decoder, LMRunner(root / "sft", "cpu").decoder
+    first_a, first_b = decoder.new_stream(), decoder.new_stream()
+    decoder.generate(a, first_a)
+    decoder.generate(b, first_b)
+    again = decoder.generate(a, first_a)  # episode A's cache survived episode B's decision
+    assert again.reused_tokens == len(a) - 1
+    shared = decoder.generate(a)  # one stream for both: B's prompt evicted A's
+    decoder.generate(b)
+    evicted = decoder.generate(a)
+    assert evicted.reused_tokens < again.reused_tokens
+    assert again.text == evicted.text == shared.text == alone.generate(a).text
+
+
+def test_the_heuristic_service_serves_a_language_model_per_episode(base, sft):
+    from fastapi.testclient import TestClient
+
+    from leapad_service.config import Settings
+    from leapad_service.schemas import Decision
+    from leapad_service.services.apps import heuristic_app, is_language_model
+    from leapad_service.services.wire import DecideRequest
+
+    bank, root = base
+    assert is_language_model(str(root / "sft")) and not is_language_model(str(root / "nowhere"))
+    client = TestClient(heuristic_app(Settings(heuristic={"model": str(root / "sft"), "shots": 2},
+                                               memory={"url": bank.cfg.url})))
+    scenes = [s.scene for s in list(bank.iter_samples())[:3]]
+    for episode in ("a", "b"):
+        for scene in scenes:
+            reply = client.post("/v1/decide", content=DecideRequest(scene=scene, episode=episode).model_dump_json())
+            assert reply.status_code == 200
+            decision = Decision.model_validate_json(reply.content)
+            assert decision.backend == "heuristic-lm" or decision.fallback
+    assert client.get("/v1/batches").status_code == 404  # batching is the attention model's

@@ -134,6 +134,18 @@ class _HFModel:
         return out.logits[0]
 
 
+class Stream:
+    """What decoding keeps from one decision to the next of one episode: the KV cache of its last prompt (whose
+    prefix the next prompt may share), that prompt's ids and its recent replies (the drafts copy from them).
+    A decoder serving several episodes keeps one stream per episode, so they do not evict each other's
+    prefix; the model's weights are shared."""
+
+    def __init__(self, lm: _LeanModel | _HFModel) -> None:
+        self.lm = lm
+        self.ids: list[int] = []
+        self.recent: list[list[int]] = []
+
+
 class GreedyDecoder:
     """Greedy decoding over a causal LM: the lean Llama-family forward on the CPU, the model's own elsewhere."""
 
@@ -142,24 +154,28 @@ class GreedyDecoder:
         self.tokenizer = tokenizer
         self.max_new_tokens = max_new_tokens
         self.draft_tokens = draft_tokens
-        self._recent: list[list[int]] = []
+        self._model = model
         device = next(model.parameters()).device
         self.fast = fastllama.FastLlama(model) if lean and device.type == "cpu" and fastllama.supports(model) else None
-        self._lm = _LeanModel(self.fast) if self.fast is not None else _HFModel(model)
-        self._ids: list[int] = []
+        self.stream = self.new_stream()  #: the stream of a decoder used by one episode at a time
         self._actions = action_tokens(tokenizer)
         self._names = action_names(tokenizer, self._actions) if self._actions is not None else {}
         self._probs: dict[str, float] | None = None
         self._raw = getattr(tokenizer, "backend_tokenizer", None)
         self._decoded: tuple[int, str] = (0, "")
 
-    def generate(self, ids: list[int]) -> Generation:
-        """Greedy reply to a prompt's token ids (chat template applied)."""
+    def new_stream(self) -> Stream:
+        """An empty stream (its cache is allocated on its first prompt)."""
+        return Stream(_LeanModel(self.fast) if self.fast is not None else _HFModel(self._model))
+
+    def generate(self, ids: list[int], stream: Stream | None = None) -> Generation:
+        """Greedy reply to a prompt's token ids (chat template applied), reusing what ``stream`` (default: the
+        decoder's own) holds of the previous prompt."""
         import torch
 
         self._decoded, self._probs = (0, ""), None
         with torch.inference_mode():
-            new, reused, stopped, passes = self._run(ids)
+            new, reused, stopped, passes = self._run(ids, stream or self.stream)
         return Generation(self.tokenizer.decode(new, skip_special_tokens=True).strip(), len(ids), reused, len(new),
                           stopped, passes, self._probs)
 
@@ -189,11 +205,11 @@ class GreedyDecoder:
         new.append(token)
         return "decision" if decision_complete(self._text(new)) else None
 
-    def _run(self, ids: list[int]) -> tuple[list[int], int, str, int]:
-        lm = self._lm
+    def _run(self, ids: list[int], stream: Stream) -> tuple[list[int], int, str, int]:
+        lm = stream.lm
         # keep the previous prompt's longest common prefix (at least one prompt token must be fed)
         n = 0
-        for a, b in zip(self._ids, ids[:-1]):
+        for a, b in zip(stream.ids, ids[:-1]):
             if a != b:
                 break
             n += 1
@@ -202,13 +218,13 @@ class GreedyDecoder:
         # a prompt's logits are needed at its last position only (the vocabulary projection of every
         # position would cost a few milliseconds)
         logits = lm.feed(ids[n:], last_only=True)[-1]
-        self._ids = ids
+        stream.ids = ids
         new: list[int] = []
         stopped, passes = self._step_done(new, logits), 0
         if stopped:
             return new, n, stopped, passes
         lookup = NgramLookup()
-        for tokens in (ids, *self._recent, new):
+        for tokens in (ids, *stream.recent, new):
             lookup.extend(tokens)
         try:
             while len(new) < self.max_new_tokens:
@@ -231,4 +247,4 @@ class GreedyDecoder:
                         break
             return new, n, "budget", passes
         finally:
-            self._recent = [new, *self._recent][:RECENT_REPLIES]
+            stream.recent = [new, *stream.recent][:RECENT_REPLIES]

@@ -10,7 +10,7 @@ from typing import Any
 from leapad_service.chat_format.prompt import ReplyFormatError, parse_reply, prompt_id
 from leapad_service.chat_format.shots import HEURISTIC_SYSTEM_PROMPT, Shot
 from leapad_service.learning.hf import load, pick_device
-from leapad_service.learning.lm.decode import Generation, GreedyDecoder
+from leapad_service.learning.lm.decode import Generation, GreedyDecoder, Stream
 from leapad_service.learning.lm.prompt import PromptBudgetError, fit_shots, prompt_ids
 from leapad_service.schemas import MetaAction
 
@@ -74,8 +74,9 @@ class LMRunner:
 
             torch.cuda.empty_cache()
 
-    def answer(self, scene_text: str, shots: list[Shot]) -> LMAnswer:
-        """Fit, decode and parse one decision."""
+    def answer(self, scene_text: str, shots: list[Shot], stream: Stream | None = None) -> LMAnswer:
+        """Fit, decode and parse one decision; ``stream``: the episode's decoding state (default: the
+        runner's own, for one episode at a time)."""
         system_prompt = self.system_prompt
         counted: list[list[int]] = []
 
@@ -89,7 +90,7 @@ class LMRunner:
             used, _ = fit_shots(scene_text, shots, count, self.context - self.max_new_tokens, system_prompt)
         except PromptBudgetError as exc:
             return LMAnswer(None, "", "", f"prompt over budget: {exc}", [], None)
-        gen = self.decoder.generate(counted[0])
+        gen = self.decoder.generate(counted[0], stream)
         try:
             reasoning, action = parse_reply(gen.text)
         except ReplyFormatError as exc:
