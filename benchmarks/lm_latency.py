@@ -15,7 +15,8 @@ loop asks of the model.
 decoding); several values are interleaved round by round in one process, so they share the machine's load.
 Prints, per value and round, p50/p90/mean latency (wall, and the thread's CPU time, which a machine shared
 with other jobs inflates less), the mean prompt, reused-prefix and new token counts, the forward passes and
-the unparsable replies; and whether every value gave the same replies.
+the unparsable replies, and the mean time of feeding the prompt's new tokens (the prefill; the rest is the
+reply's decoding, the prompt's rendering and the parse); and whether every value gave the same replies.
 """
 
 from __future__ import annotations
@@ -116,14 +117,15 @@ def main() -> None:
                 texts.append(answer.reply)
                 if answer.generation:
                     g = answer.generation
-                    gens.append((g.prompt_tokens, g.reused_tokens, g.new_tokens, g.forward_passes))
+                    gens.append((g.prompt_tokens, g.reused_tokens, g.new_tokens, g.forward_passes, g.prefill_ms))
             replies.setdefault(draft, texts)
             a = np.asarray(lat)
-            m = np.asarray(gens, dtype=float).mean(0) if gens else [float("nan")] * 4
+            m = np.asarray(gens, dtype=float).mean(0) if gens else [float("nan")] * 5
             print(f"round {rnd + 1}, draft {draft}: {where}: p50 {np.percentile(a, 50):.1f} ms, "
                   f"p90 {np.percentile(a, 90):.1f} ms, mean {a.mean():.1f} ms (CPU p50 {np.percentile(cpu, 50):.1f} ms, "
                   f"mean {np.mean(cpu):.1f} ms); tokens: prompt {m[0]:.0f}, reused {m[1]:.0f}, new {m[2]:.0f}; "
-                  f"passes {m[3]:.1f}; unparsable {failed}", flush=True)
+                  f"passes {m[3]:.1f}; prefill of the new prompt tokens {m[4]:.1f} ms mean; unparsable {failed}",
+                  flush=True)
     if len(replies) > 1:
         same = [sum(x == y for x, y in zip(texts, next(iter(replies.values())))) for texts in replies.values()]
         print("replies identical to the first value's: " + ", ".join(

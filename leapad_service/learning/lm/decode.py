@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import re
+import time
 from dataclasses import dataclass
 from typing import Any
 
@@ -63,6 +64,7 @@ class Generation:
     forward_passes: int = 0  #: model calls after the prompt's (fewer than new tokens where drafts were kept)
     #: the model's distribution over the meta-actions at the decision slot (None where it was decoded freely)
     action_probs: dict[str, float] | None = None
+    prefill_ms: float = 0.0  #: wall time of feeding the prompt's new tokens (the rest of the time is the reply's)
 
 
 class _LeanModel:
@@ -161,6 +163,7 @@ class GreedyDecoder:
         self._actions = action_tokens(tokenizer)
         self._names = action_names(tokenizer, self._actions) if self._actions is not None else {}
         self._probs: dict[str, float] | None = None
+        self._prefill_s = 0.0
         self._raw = getattr(tokenizer, "backend_tokenizer", None)
         self._decoded: tuple[int, str] = (0, "")
 
@@ -173,11 +176,11 @@ class GreedyDecoder:
         decoder's own) holds of the previous prompt."""
         import torch
 
-        self._decoded, self._probs = (0, ""), None
+        self._decoded, self._probs, self._prefill_s = (0, ""), None, 0.0
         with torch.inference_mode():
             new, reused, stopped, passes = self._run(ids, stream or self.stream)
         return Generation(self.tokenizer.decode(new, skip_special_tokens=True).strip(), len(ids), reused, len(new),
-                          stopped, passes, self._probs)
+                          stopped, passes, self._probs, round(self._prefill_s * 1000.0, 3))
 
     def _text(self, new: list[int]) -> str:
         """The reply so far, for the stop checks: the tokenizer's own decoder where it has one (the
@@ -217,7 +220,9 @@ class GreedyDecoder:
         n = lm.length
         # a prompt's logits are needed at its last position only (the vocabulary projection of every
         # position would cost a few milliseconds)
+        t0 = time.perf_counter()
         logits = lm.feed(ids[n:], last_only=True)[-1]
+        self._prefill_s = time.perf_counter() - t0
         stream.ids = ids
         new: list[int] = []
         stopped, passes = self._step_done(new, logits), 0
