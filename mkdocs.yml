@@ -54,6 +54,7 @@ nav:
       - The main job (leapad demo): results/demo.md
       - The closed loop on the hazards: results/loop-hazards.md
       - The closed loop on the real networks: results/loop-realworld.md
+      - New memory of an unseen real network: results/adapt-berlin.md
       - "The gate's doubt": results/gate-doubt.md
       - System I behind the gate on the real networks: results/gate-realworld.md
       - "The SSM device's cost": results/ssm-overhead.md
