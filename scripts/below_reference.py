@@ -30,6 +30,22 @@ def route_ds(condition: Path) -> dict[str, float]:
     return {route: statistics.mean(values) for route, values in per.items()}
 
 
+def below_reference(experiment: Path, reference: str, base: str) -> tuple[list[dict[str, object]], list[str]]:
+    """One record per condition of ``experiment`` (mean DS over all routes and over the routes where ``base``
+    is below ``reference``), and those routes."""
+    conditions = {p.name: route_ds(p) for p in sorted(experiment.iterdir()) if any(p.glob("seed*/results.json"))}
+    for name in (reference, base):
+        if name not in conditions:
+            raise SystemExit(f"{experiment} has no condition {name!r} with seed*/results.json runs")
+    ref, start = conditions[reference], conditions[base]
+    below = sorted(r for r in start if r in ref and start[r] < ref[r])
+    records: list[dict[str, object]] = [
+        {"condition": name, "routes": len(ds), "ds_all": round(statistics.mean(ds.values()), 2),
+         "routes_below": len(below), "ds_below": round(statistics.mean(ds[r] for r in below), 2) if below else None}
+        for name, ds in conditions.items()]
+    return records, below
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("experiment", type=Path)
@@ -37,16 +53,7 @@ def main() -> None:
     ap.add_argument("--base", required=True, help="the condition whose routes below the reference are selected")
     ap.add_argument("--json", type=Path, help="write the records here instead of printing them")
     args = ap.parse_args()
-    conditions = {p.name: route_ds(p) for p in sorted(args.experiment.iterdir()) if any(p.glob("seed*/results.json"))}
-    for name in (args.reference, args.base):
-        if name not in conditions:
-            raise SystemExit(f"{args.experiment} has no condition {name!r} with seed*/results.json runs")
-    ref, base = conditions[args.reference], conditions[args.base]
-    below = sorted(r for r in base if r in ref and base[r] < ref[r])
-    records = [{"condition": name, "routes": len(ds), "ds_all": round(statistics.mean(ds.values()), 2),
-                "routes_below": len(below),
-                "ds_below": round(statistics.mean(ds[r] for r in below), 2) if below else None}
-               for name, ds in conditions.items()]
+    records, below = below_reference(args.experiment, args.reference, args.base)
     text = json.dumps(records, indent=1) + "\n"
     if args.json:
         args.json.write_text(text)
