@@ -40,9 +40,7 @@ from leapad_service.services.wire import (
 )
 
 _EPISODES = 256  # rules state kept for this many concurrent episodes
-#: decides on a scene for an episode id
-DecideFn = Callable[[SceneDescription, str], Decision]
-#: the same, awaited (in a thread, or through a batcher)
+#: decides on a scene for an episode id, awaited (on the loop, in a thread, or through a batcher)
 AsyncDecide = Callable[[SceneDescription, str], Awaitable[Decision]]
 
 log = logging.getLogger(__name__)

@@ -16,6 +16,7 @@ from typing import Any
 
 from fastapi import FastAPI
 from pydantic import BaseModel, ValidationError
+from pydantic_core import from_json
 
 from leapad_service.errors import ServiceError
 
@@ -37,17 +38,20 @@ class BodyError(ServiceError):
         self.status, self.detail = status, detail
 
 
-def validation_detail(exc: ValidationError) -> list[Any]:
-    """A validation error's locations and messages, without the input that failed (it may hold secrets)."""
-    return list(exc.errors(include_url=False, include_input=False, include_context=False))
-
-
 def parse(model: type[BaseModel], body: bytes) -> Any:
-    """``body`` validated as ``model`` in one pass of pydantic-core's JSON parser; 422 when it is not."""
+    """``body`` validated as ``model`` in one pass of pydantic-core's JSON parser; 422 when it is not, with the
+    errors' locations and messages but never the input that failed (it may hold secrets). ``NaN`` and
+    ``Infinity``, which pydantic's parser reads as floats, are refused: no observation or scene has them, and a
+    NaN distance or speed compares false with every bound a decision checks."""
+    if b"NaN" in body or b"Infinity" in body:  # the strict parse only where the tokens appear (a string may hold them)
+        try:
+            from_json(body, allow_inf_nan=False)
+        except ValueError as exc:
+            raise BodyError(422, "the body is not JSON with finite numbers (NaN and Infinity are refused)") from exc
     try:
         return model.model_validate_json(body)
     except ValidationError as exc:
-        raise BodyError(422, validation_detail(exc)) from exc
+        raise BodyError(422, list(exc.errors(include_url=False, include_input=False, include_context=False))) from exc
 
 
 class FastPaths:

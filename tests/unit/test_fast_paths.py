@@ -42,6 +42,10 @@ def test_bad_bodies_get_4xx_without_their_values():
     assert bad.status_code == 422 and "fast-secret" not in bad.text
     assert any("speed" in str(err["loc"]) for err in bad.json()["detail"])
     assert client.post("/echo", content=b"{not json").status_code == 422
+    for number in (b"NaN", b"Infinity", b"-Infinity"):
+        refused = client.post("/echo", content=b'{"speed": ' + number + b"}")
+        assert refused.status_code == 422 and "finite" in refused.text
+    assert client.post("/echo", content=b'{"speed": 1.0, "lane_id": "NaN"}').status_code == 200  # a string may
     assert client.post("/echo", content=b" " * 201).status_code == 413
 
     def chunks():  # no Content-Length: the limit holds while streaming
