@@ -19,6 +19,8 @@ def lm_init_cmd(
     heads: Annotated[int, typer.Option(min=1)] = 4,
     vocab_size: Annotated[int, typer.Option(min=300)] = 2048,
     context: Annotated[int, typer.Option(min=128, help="position limit (the prompt budget)")] = 2048,
+    digits: Annotated[str, typer.Option(help="merged (frequent numbers are one token) | single (a token per "
+                                             "digit)")] = "merged",
     seed: Annotated[int, typer.Option()] = 0,
 ) -> None:
     """Build a small language model from scratch: a tokenizer trained on the bank's text and a randomly
@@ -26,9 +28,9 @@ def lm_init_cmd(
     from leapad_service.cli.memory import open_bank
     from leapad_service.learning.lm.scratch import ScratchConfig, build_scratch_model
 
-    cfg = ScratchConfig(hidden=hidden, layers=layers, heads=heads, intermediate=3 * hidden, vocab_size=vocab_size,
-                        context=context, seed=seed)
     try:
+        cfg = ScratchConfig(hidden=hidden, layers=layers, heads=heads, intermediate=3 * hidden,
+                            vocab_size=vocab_size, context=context, digits=digits, seed=seed)
         info = build_scratch_model(open_bank(memory), out, cfg)
     except ValueError as exc:
         raise typer.BadParameter(str(exc)) from exc
@@ -98,3 +100,60 @@ def train_encoder_cmd(
     except ValueError as exc:
         raise typer.BadParameter(str(exc)) from exc
     typer.echo(f"{out}: encoder {meta['name']} on {meta['samples']} scenes in {meta['seconds']} s")
+
+
+def lm_diagnose_cmd(
+    runs: Annotated[list[Path], typer.Argument(help="results folders of `heuristic-lm` runs (`leapad eval --out`)")],
+    model: Annotated[Path | None, typer.Option(help="the model folder, to show how its tokenizer splits numbers",
+                                               exists=True, file_okay=False)] = None,
+    memory: Memory = None,
+    json_out: Annotated[Path | None, typer.Option("--json", help="write the counts to this JSON file")] = None,
+) -> None:
+    """What the language-model System I got wrong: the Analytic Process decides again on every scene of the
+    runs, and each decision unlike the teacher's is put down to the first line of the LM's compact reply that
+    differs from the teacher's (key object, rule, numbers), or to a decision its own reasoning does not give;
+    fallbacks are counted apart. With --memory, whether the bank holds the situations it met."""
+    import json
+
+    from leapad_service.cli.memory import _settings, open_bank
+    from leapad_service.decision.analytic.rules import RuleReasoner
+    from leapad_service.evaluation.lm_diagnosis import (
+        Diagnosis,
+        DiagnosisError,
+        coverage,
+        diagnose_run,
+        number_tokens,
+        table,
+    )
+    from leapad_service.evaluation.results import ResultsFileError
+
+    settings = _settings(memory)
+    teacher = RuleReasoner(settings.analytic.rules, settings.v_max, settings.scoring.stop_sign_zone_m)
+    diagnosis = Diagnosis()
+    for run_dir in runs:
+        try:
+            diagnose_run(run_dir, teacher, diagnosis)
+        except (DiagnosisError, ResultsFileError) as exc:
+            raise typer.BadParameter(str(exc)) from exc
+    report: dict[str, object] = {"runs": [str(r) for r in runs], **diagnosis.summary()}
+    typer.echo(table(diagnosis))
+    rates = report["line_wrong_rate"]
+    typer.echo(f"\nreply lines unlike the teacher's, over all {diagnosis.diagnosed} decisions: {rates}")
+    typer.echo(f"teacher -> LM on the disagreements: {report['confusion']}")
+    if memory is not None:
+        bank = open_bank(memory)
+        try:
+            held = {(s.caption, s.decision.value) for s in bank.iter_samples()}
+        finally:
+            bank.close()
+        report["coverage"] = coverage(diagnosis, held)
+        typer.echo(f"situations (caption, teacher decision) the bank holds: {report['coverage']}")
+    if model is not None:
+        from transformers import AutoTokenizer
+
+        tok = AutoTokenizer.from_pretrained(str(model), local_files_only=True)
+        report["number_tokens"] = number_tokens(diagnosis.references, tok.tokenize)
+        typer.echo(f"numbers and the tokenizer: {report['number_tokens']}")
+    if json_out is not None:
+        json_out.parent.mkdir(parents=True, exist_ok=True)
+        json_out.write_text(json.dumps(report, indent=2) + "\n")

@@ -14,7 +14,7 @@ from leapad_service.cli.agents import agents_cmd, known_agent
 from leapad_service.cli.compare import compare_cmd, eval_seeds, export_carla_cmd
 from leapad_service.cli.escalations import escalation_collector, store_escalations
 from leapad_service.cli.experiments import experiment_app
-from leapad_service.cli.lm import lm_init_cmd, train_encoder_cmd, train_lm_cmd
+from leapad_service.cli.lm import lm_diagnose_cmd, lm_init_cmd, train_encoder_cmd, train_lm_cmd
 from leapad_service.cli.memory import MEMORY_HELP, accumulate_cmd, db_app, memory_app, relabel_cmd
 from leapad_service.cli.scenarios import scenarios_app
 from leapad_service.config import Settings, get_settings, with_overrides
@@ -384,6 +384,7 @@ app.command("export-carla")(export_carla_cmd)
 app.command("relabel")(relabel_cmd)
 app.command("lm-init")(lm_init_cmd)
 app.command("train-lm")(train_lm_cmd)
+app.command("lm-diagnose")(lm_diagnose_cmd)
 app.command("train-encoder")(train_encoder_cmd)
 experiment_app.command("adapt")(adapt_cmd)
 experiment_app.command("table5")(table5_cmd)

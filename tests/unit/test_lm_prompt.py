@@ -139,3 +139,19 @@ def test_the_lm_thread_setting_is_bounded(threads):
     with pytest.raises(ValidationError, match="lm_threads"):
         HeuristicSettings(lm_threads=threads)
     assert HeuristicSettings().lm_threads == 1
+
+
+def test_an_end_of_turn_before_the_decision_is_never_chosen():
+    from transformers import LlamaConfig, LlamaForCausalLM
+
+    from leapad_service.learning.lm.decode import GreedyDecoder
+    from leapad_service.learning.lm.scratch import train_tokenizer
+
+    tok = train_tokenizer(["## Reasoning\nKey object: none.\n## Decision\nAC IDLE DC STOP"] * 3, 300)
+    model = LlamaForCausalLM(LlamaConfig(vocab_size=len(tok), hidden_size=16, intermediate_size=32,
+                                         num_hidden_layers=1, num_attention_heads=2, max_position_embeddings=64))
+    decoder = GreedyDecoder(model.eval(), tok, 8)
+    logits = torch.zeros(len(tok))
+    logits[tok.eos_token_id], logits[7] = 5.0, 3.0  # the model would end the turn; its next choice is token 7
+    new: list[int] = []
+    assert decoder._step_done(new, logits) is None and new == [7]

@@ -45,7 +45,7 @@ def test_tiny_lm_learns_the_format_and_stays_below_the_fallback_bound(base, sft)
     runner = LMRunner(root / "sft", "cpu")
     assert runner.system_prompt == meta["system_prompt"] and "Key object" in runner.system_prompt
     answer = runner.answer(next(iter(bank.iter_samples())).scene_text, [])
-    assert answer.generation.stopped in ("decision", "eos") and answer.generation.new_tokens <= runner.max_new_tokens
+    assert answer.generation.stopped == "decision" and answer.generation.new_tokens <= runner.max_new_tokens
 
 
 def test_drafted_decoding_writes_the_greedy_replies_in_fewer_passes(base, sft):

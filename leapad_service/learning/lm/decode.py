@@ -9,8 +9,9 @@ checking eight tokens costs about two steps, and the reply is still the greedy o
 
 Once the reply reaches its ``## Decision`` line, the next word is chosen among the four meta-actions only (the
 one whose first token the model scores highest, then its remaining tokens): the model still decides, but a
-small model that has learned the format cannot spend the slot on a stray heading. A reply that never reaches
-the heading is still unparsable and counted as a fallback."""
+small model that has learned the format cannot spend the slot on a stray heading. Before that line the
+end-of-turn token is never chosen (the reply would end without a decision). A reply that never reaches the
+heading within its token budget is still unparsable and counted as a fallback."""
 
 from __future__ import annotations
 
@@ -60,7 +61,7 @@ class Generation:
     prompt_tokens: int
     reused_tokens: int  #: prompt tokens whose keys and values came from the previous decision
     new_tokens: int
-    stopped: str  #: "decision", "eos" or "budget"
+    stopped: str  #: "decision" or "budget" (an end of turn before the decision is never chosen)
     forward_passes: int = 0  #: model calls after the prompt's (fewer than new tokens where drafts were kept)
     #: the model's distribution over the meta-actions at the decision slot (None where it was decoded freely)
     action_probs: dict[str, float] | None = None
@@ -204,7 +205,11 @@ class GreedyDecoder:
             return "decision"
         token = int(logits.argmax())
         if token == self.tokenizer.eos_token_id:
-            return "eos"
+            # a reply ends at its decision (decoding stops there), so an end of turn before it can only leave the
+            # frame to the fallback: the model's next choice is taken instead
+            masked = logits.clone()
+            masked[token] = -math.inf
+            token = int(masked.argmax())
         new.append(token)
         return "decision" if decision_complete(self._text(new)) else None
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
@@ -34,6 +34,8 @@ class ScratchConfig(BaseModel):
     heads: int = Field(4, ge=1)
     intermediate: int = Field(384, ge=16)
     context: int = Field(2048, ge=128, description="position limit, and so the prompt budget")
+    digits: Literal["merged", "single"] = Field(
+        "merged", description="merged: frequent numbers become single tokens; single: every digit is a token")
 
 
 def bank_texts(bank: MemoryBank, filt: SampleFilter = SampleFilter()) -> list[str]:
@@ -44,13 +46,18 @@ def bank_texts(bank: MemoryBank, filt: SampleFilter = SampleFilter()) -> list[st
     return texts
 
 
-def train_tokenizer(texts: list[str], vocab_size: int) -> Any:
-    """A byte-level BPE on ``texts``; frequent numbers become single tokens, which keeps replies short."""
-    from tokenizers import Tokenizer, decoders, models, pre_tokenizers, trainers
+def train_tokenizer(texts: list[str], vocab_size: int, digits: str = "merged") -> Any:
+    """A byte-level BPE on ``texts``. With ``digits="merged"`` frequent numbers become single tokens, which keeps
+    prompts and replies short; with ``"single"`` every digit is its own token, so two numbers are compared
+    digit by digit instead of through the embeddings of hundreds of number tokens."""
+    from tokenizers import Regex, Tokenizer, decoders, models, pre_tokenizers, trainers
     from transformers import PreTrainedTokenizerFast
 
     tok = Tokenizer(models.BPE())
-    tok.pre_tokenizer = pre_tokenizers.ByteLevel(add_prefix_space=False)
+    byte_level = pre_tokenizers.ByteLevel(add_prefix_space=False)
+    # a digit keeps the space before it, as a word does: " 13.9" is " 1", "3", ".", "9"
+    tok.pre_tokenizer = byte_level if digits == "merged" else pre_tokenizers.Sequence(
+        [pre_tokenizers.Split(Regex(" ?[0-9]"), behavior="isolated"), byte_level])
     tok.decoder = decoders.ByteLevel()
     tok.train_from_iterator(texts, trainers.BpeTrainer(vocab_size=vocab_size, special_tokens=SPECIAL,
                                                        initial_alphabet=pre_tokenizers.ByteLevel.alphabet(),
@@ -70,7 +77,7 @@ def build_scratch_model(bank: MemoryBank, out: Path, cfg: ScratchConfig = Scratc
     texts = bank_texts(bank, filt)
     if len(texts) < 3:
         raise ValueError("the bank is empty: accumulate experience before building a model on its text")
-    tokenizer = train_tokenizer(texts, cfg.vocab_size)
+    tokenizer = train_tokenizer(texts, cfg.vocab_size, cfg.digits)
     torch.manual_seed(cfg.seed)
     config = LlamaConfig(vocab_size=len(tokenizer), hidden_size=cfg.hidden, intermediate_size=cfg.intermediate,
                          num_hidden_layers=cfg.layers, num_attention_heads=cfg.heads, num_key_value_heads=cfg.heads,
