@@ -65,6 +65,24 @@ def _words(line: str) -> str:
     return _NUMBER.sub("#", line)
 
 
+def _decimals(number: str) -> int:
+    return len(number.split(".")[1]) if "." in number else 0
+
+
+def same_line(a: str | None, b: str | None) -> bool:
+    """Whether two reply lines say the same: the same words, and each number equal to the other's rounded to
+    the coarser of the two (a model trained on a format that rounds a gap to the metre wrote it right)."""
+    if a is None or b is None:
+        return a is b
+    if _words(a) != _words(b):
+        return False
+    for x, y in zip(_NUMBER.findall(a), _NUMBER.findall(b)):
+        places = min(_decimals(x), _decimals(y))
+        if round(float(x), places) != round(float(y), places):
+            return False
+    return True
+
+
 @dataclass(frozen=True)
 class Verdict:
     """One frame's diagnosis: the cause of a disagreement (None where the LM decided as the teacher), which
@@ -86,7 +104,7 @@ def classify(reply: str, action: MetaAction, fallback: bool, reference: str, tea
     mine, ref = reply_lines(reply), reply_lines(reference)
     for name, _ in LINES:
         a, b = mine.get(name), ref.get(name)
-        if a == b:
+        if same_line(a, b):
             continue
         if name == "ego" or (a is not None and b is not None and _words(a) == _words(b)):
             return Verdict(NUMBERS, name, bolder)
@@ -176,7 +194,7 @@ def diagnose_episode(frames: list[dict[str, Any]], teacher: RuleReasoner, diagno
         action = frame.model_action or frame.action
         verdict = classify(reply, action, frame.fallback is not None, reference, decided.action)
         mine, ref = reply_lines(reply), reply_lines(reference)
-        wrong = [] if frame.fallback else [name for name, _ in LINES if mine.get(name) != ref.get(name)]
+        wrong = [] if frame.fallback else [name for name, _ in LINES if not same_line(mine.get(name), ref.get(name))]
         diagnosis.add(verdict, wrong, scene.caption, decided.action, action, reference)
 
 

@@ -19,18 +19,19 @@ from leapad_service.evaluation.lm_diagnosis import (
     diagnose_run,
     number_tokens,
     reply_lines,
+    same_line,
     table,
 )
 from leapad_service.evaluation.results import ResultsStore, RunHeader
 from leapad_service.learning.lm.reply import compact_reasoning
 from leapad_service.schemas import CaseResult, CaseStatus, Frame, MetaAction
 
-REF = ("Key object: car, ego lane, gap 9 m, stopped.\nRule: stop behind the standing leader.\n"
+REF = ("Key object: car, ego lane, gap 9.0 m, stopped.\nRule: stop behind the standing leader.\n"
        "Ego: speed 6.0 m/s, target 6.0 m/s.")
 
 
 def test_reply_lines_reads_the_three_lines_of_the_compact_reply():
-    assert reply_lines(REF) == {"key": "car, ego lane, gap 9 m, stopped.", "rule": "stop behind the standing leader.",
+    assert reply_lines(REF) == {"key": "car, ego lane, gap 9.0 m, stopped.", "rule": "stop behind the standing leader.",
                                 "ego": "speed 6.0 m/s, target 6.0 m/s."}
     assert reply_lines("nothing of the format") == {}
 
@@ -40,7 +41,7 @@ def test_reply_lines_reads_the_three_lines_of_the_compact_reply():
     (REF, MetaAction.AC, True, FALLBACK, None),
     (REF.replace("car, ego lane", "pedestrian, sidewalk"), MetaAction.AC, False, KEY_OBJECT, "key"),
     # a wrong gap is a number, even when the rule after it is wrong too: the first wrong line decides
-    (REF.replace("gap 9 m", "gap 29 m").replace("stop behind", "follow"), MetaAction.AC, False, NUMBERS, "key"),
+    (REF.replace("gap 9.0 m", "gap 29.0 m").replace("stop behind", "follow"), MetaAction.AC, False, NUMBERS, "key"),
     (REF.replace("stop behind the standing leader", "cruise at the speed limit 13.9 m/s"), MetaAction.AC, False,
      RULE, "rule"),
     (REF.replace("speed 6.0", "speed 8.0"), MetaAction.AC, False, NUMBERS, "ego"),
@@ -52,6 +53,14 @@ def test_the_first_line_unlike_the_teachers_names_the_cause(reply, action, fallb
     assert (verdict.cause, verdict.line) == (cause, line)
     # going on where the teacher stops is the unsafe direction
     assert verdict.bolder is (cause not in (None, FALLBACK))
+
+
+def test_numbers_are_compared_at_the_coarser_precision():
+    # a model trained on a format that rounded the gap to the metre wrote it right
+    assert same_line("car, gap 15 m", "car, gap 14.8 m") and not same_line("car, gap 15 m", "car, gap 14.4 m")
+    assert not same_line("car, gap 15.2 m", "car, gap 14.8 m") and not same_line("car", "pedestrian")
+    assert same_line(None, None) and not same_line("car", None)
+    assert classify(REF.replace("gap 9.0 m", "gap 9 m"), MetaAction.STOP, False, REF, MetaAction.STOP).cause is None
 
 
 def test_a_more_careful_decision_is_not_bolder():

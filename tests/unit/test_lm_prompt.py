@@ -45,7 +45,7 @@ def test_compact_reply_names_the_key_object_and_the_binding_rule():
     reply = compact_reply(s.reasoning, s.decision, s.scene)
     reasoning, action = parse_reply(reply)
     assert action is MetaAction.STOP
-    assert reasoning.startswith("Key object: car, ego lane, gap 6 m, stopped.")
+    assert reasoning.startswith("Key object: car, ego lane, gap 6.0 m, stopped.")
     assert "Rule: car: gap 6.0 m" in reasoning and "car1x0" not in reply
     assert reasoning.endswith(f"\nEgo: speed {s.scene.ego.speed:.1f} m/s, target {s.scene.ego.target_speed:.1f} m/s.")
     free = compact_reply("The light is red. I must wait at the line.", MetaAction.STOP, None)

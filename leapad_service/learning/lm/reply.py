@@ -26,10 +26,12 @@ def _label(obj: CriticalObject) -> str:
 
 
 def describe_object(obj: CriticalObject) -> str:
-    """A short description of one object: what, where, how far (gap along the path if known), motion (the rule
-    line carries the speeds that matter)."""
+    """A short description of one object: what, where, how far (the gap along the path if known, to the
+    scene's precision), motion (the rule line carries the speeds that matter)."""
     parts = [_label(obj), obj.lane.value.replace("_", " ")]
-    parts.append(f"gap {obj.gap:.0f} m" if obj.gap is not None else f"{obj.distance:.0f} m")
+    # the gap as the scene writes it: the rule line after it repeats it, and a rounded gap written first was
+    # copied into the rule instead of the scene's
+    parts.append(f"gap {obj.gap:.1f} m" if obj.gap is not None else f"{obj.distance:.0f} m")
     parts.append(obj.motion.value)
     return ", ".join(parts)
 
