@@ -53,6 +53,8 @@ def train_lm_cmd(
     threads: Annotated[int, typer.Option(min=1, help="CPU threads (1 is bit-reproducible)")] = 1,
     max_samples: Annotated[int | None, typer.Option(min=10)] = None,
     time_limit: Annotated[float | None, typer.Option(help="stop training after this many seconds")] = None,
+    context: Annotated[int | None, typer.Option(min=64, help="prompt + reply tokens of a training example "
+                                                             "(default: the model's context)")] = None,
     exclude_town: Annotated[str | None, typer.Option(help="train without this town's samples")] = None,
     seed: Annotated[int, typer.Option()] = 0,
 ) -> None:
@@ -65,7 +67,7 @@ def train_lm_cmd(
         raise typer.BadParameter("--lora is auto, on or off")
     cfg = LMTrainConfig(epochs=epochs, lr=lr, batch_size=batch_size, grad_accum=grad_accum, shots=shots, lora=lora,
                         device=device, threads=threads, max_samples=max_samples, time_limit_s=time_limit,
-                        exclude_town=exclude_town, seed=seed)
+                        context=context, exclude_town=exclude_town, seed=seed)
     try:
         meta = train_lm(open_bank(memory), base, out, cfg,
                         progress=lambda e, s, n, loss: typer.echo(f"epoch {e} step {s}/{n} loss {loss:.3f}")

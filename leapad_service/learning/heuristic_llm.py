@@ -12,6 +12,7 @@ from leapad_service.decision.analytic.rules import RuleReasoner
 from leapad_service.learning.features import ACTION_INDEX, ACTIONS
 from leapad_service.learning.lm.decode import Stream
 from leapad_service.learning.lm.runtime import LMRunner
+from leapad_service.learning.lm.scene_fit import fit_scene
 from leapad_service.learning.lm.shots import ShotIndex
 from leapad_service.learning.memory_mix import MixConfig, mix
 from leapad_service.learning.retrieval import EmbeddingCache, resolve_key, scene_key
@@ -90,15 +91,18 @@ class LanguageModelHeuristicAgent:
         return self.decide_scene(self.scenes.describe(observation))
 
     def decide_scene(self, scene: SceneDescription, episode: str | None = None) -> Decision:
-        """Retrieve k memories, prompt the model with them, parse its reply strictly. ``episode`` (a service
+        """Retrieve k memories, prompt the model with them (a scene too long for the context without its
+        off-path road users, :mod:`.lm.scene_fit`), parse its reply strictly. ``episode`` (a service
         deciding for many) keeps each episode's decoding state apart, so one episode's prompt does not evict
         the cached prefix of another's."""
         hits = self.memory.neighbours(self._embed(scene_key(scene, self.key)), self.shots) if self.shots else []
         stream, rules = self._episode(episode) if episode is not None else (None, self.rules)
-        answer = self.runner.answer(scene.text, self.memory.shots(hits), stream)
+        text, left_out = fit_scene(scene, self.runner.scene_tokens, self.runner.prompt_budget)
+        answer = self.runner.answer(text, self.memory.shots(hits), stream)
         if answer.action is not None:
             used = ", ".join(f"#{s.memory_id} ({s.similarity:.2f})" for s in answer.shots_used) or "none"
-            decision = Decision(action=answer.action, reasoning=f"{answer.reasoning}\nMemories: {used}.",
+            fitted = f"\n{left_out} road users off the ego's path left out to fit the context." if left_out else ""
+            decision = Decision(action=answer.action, reasoning=f"{answer.reasoning}\nMemories: {used}.{fitted}",
                                 memories=[s.memory_id for s in answer.shots_used if s.memory_id is not None],
                                 backend=self.name, model=self.runner.name, prompt_id=self.runner.prompt_id)
             probs = answer.generation.action_probs if answer.generation is not None else None

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from leapad_service.chat_format.prompt import ReplyFormatError, parse_reply, prompt_id
-from leapad_service.chat_format.shots import HEURISTIC_SYSTEM_PROMPT, Shot
+from leapad_service.chat_format.shots import HEURISTIC_SYSTEM_PROMPT, Shot, messages
 from leapad_service.learning.hf import load, pick_device
 from leapad_service.learning.lm.decode import Generation, GreedyDecoder, Stream
 from leapad_service.learning.lm.prompt import PromptBudgetError, fit_shots, prompt_ids
@@ -74,6 +74,15 @@ class LMRunner:
 
             torch.cuda.empty_cache()
 
+    @property
+    def prompt_budget(self) -> int:
+        """Prompt tokens the context leaves beside the reply's budget."""
+        return self.context - self.max_new_tokens
+
+    def scene_tokens(self, scene_text: str) -> int:
+        """Tokens of the prompt that holds this scene and no shots."""
+        return len(prompt_ids(self.tokenizer, messages(scene_text, [], self.system_prompt)))
+
     def answer(self, scene_text: str, shots: list[Shot], stream: Stream | None = None) -> LMAnswer:
         """Fit, decode and parse one decision; ``stream``: the episode's decoding state (default: the
         runner's own, for one episode at a time)."""
@@ -87,7 +96,7 @@ class LMRunner:
             return len(counted[0])
 
         try:
-            used, _ = fit_shots(scene_text, shots, count, self.context - self.max_new_tokens, system_prompt)
+            used, _ = fit_shots(scene_text, shots, count, self.prompt_budget, system_prompt)
         except PromptBudgetError as exc:
             return LMAnswer(None, "", "", f"prompt over budget: {exc}", [], None)
         gen = self.decoder.generate(counted[0], stream)
