@@ -60,3 +60,4 @@ nav:
       - "The SSM device's cost": results/ssm-overhead.md
       - "Service mode and batching": results/service-speed.md
       - The Analytic Process on every case: results/teacher.md
+      - "The language-model System I: diagnosis and recipe": results/lm-recipe.md
