@@ -227,8 +227,7 @@ def coverage(diagnosis: Diagnosis, bank_situations: set[tuple[str, str]]) -> dic
 
 def number_tokens(texts: Iterable[str], tokenize: Any) -> dict[str, float | int]:
     """How ``tokenize`` (text -> token strings) splits the numbers of ``texts``: how many there are, the share
-    written as one token, and the share whose integer part is one token while the number is not (a compare of
-    two such numbers needs the model to read several tokens)."""
+    written as one token, and the mean tokens per number (a whitespace-only piece is not counted)."""
     total = single = 0
     lengths: list[int] = []
     for text in texts:
