@@ -50,6 +50,7 @@ Hierarchy (the class, its builtin base, where it lives, and when it is raised)::
     ├── NotFoundError                             errors: mixin of the "no such ..." errors (404)
     ├── PageError                                 dashboard.web: a dashboard request that cannot be served
     ├── RunError                                  errors: base of the errors of runs and their files
+    │   ├── DiagnosisError (ValueError)           evaluation.lm_diagnosis: no heuristic-lm run to diagnose
     │   ├── RelabelError (ValueError)             evaluation.relabel: no System I run to relabel
     │   ├── ReplayError (ValueError)              cli.replay: a replay that cannot be made
     │   ├── ResultsFileError (ValueError)         evaluation.results: a results.json not in the schema
