@@ -97,8 +97,12 @@ class LanguageModelHeuristicAgent:
         the cached prefix of another's."""
         hits = self.memory.neighbours(self._embed(scene_key(scene, self.key)), self.shots) if self.shots else []
         stream, rules = self._episode(episode) if episode is not None else (None, self.rules)
-        text, left_out = fit_scene(scene, self.runner.scene_tokens, self.runner.prompt_budget)
-        answer = self.runner.answer(text, self.memory.shots(hits), stream)
+        shots = self.memory.shots(hits)
+        answer, left_out = self.runner.answer(scene.text, shots, stream), 0
+        if answer.over_budget:  # rare: the scene is fitted only once the runner has refused it whole
+            text, left_out = fit_scene(scene, self.runner.scene_tokens, self.runner.prompt_budget)
+            if left_out:
+                answer = self.runner.answer(text, shots, stream)
         if answer.action is not None:
             used = ", ".join(f"#{s.memory_id} ({s.similarity:.2f})" for s in answer.shots_used) or "none"
             fitted = f"\n{left_out} road users off the ego's path left out to fit the context." if left_out else ""

@@ -39,6 +39,7 @@ class LMAnswer:
     error: str | None
     shots_used: list[Shot]
     generation: Generation | None
+    over_budget: bool = False  #: the system prompt and the scene alone did not fit the context
 
 
 class LMRunner:
@@ -98,7 +99,7 @@ class LMRunner:
         try:
             used, _ = fit_shots(scene_text, shots, count, self.prompt_budget, system_prompt)
         except PromptBudgetError as exc:
-            return LMAnswer(None, "", "", f"prompt over budget: {exc}", [], None)
+            return LMAnswer(None, "", "", f"prompt over budget: {exc}", [], None, over_budget=True)
         gen = self.decoder.generate(counted[0], stream)
         try:
             reasoning, action = parse_reply(gen.text)
