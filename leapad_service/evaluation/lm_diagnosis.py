@@ -30,6 +30,7 @@ from leapad_service.errors import RunError
 from leapad_service.evaluation.results import read_frames, read_run
 from leapad_service.learning.lm.reply import compact_reasoning
 from leapad_service.schemas import CaseStatus, Frame, MetaAction, SceneDescription
+from leapad_service.schemas.memory import non_finite_at
 
 #: the causes, in the order the table lists them
 FALLBACK = "fallback (no decision written)"
@@ -184,6 +185,9 @@ def diagnose_episode(frames: list[dict[str, Any]], teacher: RuleReasoner, diagno
         scene: SceneDescription | None = frame.scene_data
         if scene is None:
             continue
+        bad = non_finite_at(scene.model_dump(), "scene_data")
+        if bad:  # the frame schema takes NaN, which the teacher's arithmetic would carry silently
+            raise DiagnosisError(f"{where}, frame {number}: {bad} is not a finite number")
         decided = teacher.decide(scene)
         diagnosis.frames += 1
         if frame.escalated:

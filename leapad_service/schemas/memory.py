@@ -22,7 +22,7 @@ class SampleSource(StrEnum):
     RELABEL = "relabel"  #: the Analytic Process's decision on a scene that System I met (DAgger)
 
 
-def _non_finite_at(value: object, path: str = "") -> str | None:
+def non_finite_at(value: object, path: str = "") -> str | None:
     """Where a NaN or infinity hides inside nested JSON-like data (None when there is none)."""
     if isinstance(value, float) and not math.isfinite(value):
         return path or "value"
@@ -34,7 +34,7 @@ def _non_finite_at(value: object, path: str = "") -> str | None:
     else:
         return None
     for key, item in items:
-        found = _non_finite_at(item, f"{path}.{key}" if path else str(key))
+        found = non_finite_at(item, f"{path}.{key}" if path else str(key))
         if found:
             return found
     return None
@@ -76,8 +76,8 @@ class MemorySampleIn(BaseModel):
 
     @model_validator(mode="after")
     def _only_finite_numbers(self) -> Self:
-        where = _non_finite_at(self.event, "event") or (
-            _non_finite_at(self.scene.model_dump(), "scene") if self.scene is not None else None)
+        where = non_finite_at(self.event, "event") or (
+            non_finite_at(self.scene.model_dump(), "scene") if self.scene is not None else None)
         if where:
             raise ValueError(f"{where} must be a finite number (NaN and infinity are not allowed)")
         return self

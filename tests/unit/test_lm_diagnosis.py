@@ -120,13 +120,18 @@ def test_a_run_of_another_agent_or_no_run_is_refused(tmp_path):
         diagnose_run(run, rules)
 
 
-def test_a_damaged_frame_is_named(tmp_path):
+@pytest.mark.parametrize("damage, message", [
+    (lambda line: line.replace('"time":', '"tyme":', 1), "frame 2"),
+    # json.loads reads NaN; a scene holding it would reach the teacher's arithmetic
+    (lambda line: line.replace('"ego":{"speed":6.0', '"ego":{"speed":NaN', 1), "frame 2.*finite"),
+])
+def test_a_damaged_frame_is_named(tmp_path, damage, message):
     run, rules = _run(tmp_path)
     log = next((run / "frames").glob("*.jsonl"))
     lines = log.read_text().split("\n")
-    lines[1] = lines[1].replace('"time":', '"tyme":', 1)
+    lines[1] = damage(lines[1])
     log.write_text("\n".join(lines))
-    with pytest.raises(DiagnosisError, match="frame 2"):
+    with pytest.raises(DiagnosisError, match=message):
         diagnose_run(run, rules, Diagnosis())
 
 
