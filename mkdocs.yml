@@ -57,6 +57,7 @@ nav:
       - New memory of an unseen real network: results/adapt-berlin.md
       - "The gate's doubt": results/gate-doubt.md
       - System I behind the gate on the real networks: results/gate-realworld.md
+      - "The gate's threshold on the real networks": results/gate-sweep-realworld.md
       - "The SSM device's cost": results/ssm-overhead.md
       - "Service mode and batching": results/service-speed.md
       - The Analytic Process on every case: results/teacher.md
