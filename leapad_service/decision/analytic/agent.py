@@ -25,7 +25,8 @@ class AnalyticAgent:
         self.llm = LLMBackend(settings.analytic.llm) if settings.analytic.backend == "llm" else None
 
     def reset(self, case: CaseSpec) -> None:
-        """Forget per-episode state (stop signs already served)."""
+        """Forget per-episode state: the rules keep none (every decision depends on its scene alone), an LLM
+        backend none either; kept so every decider resets alike."""
         self.rules.reset()
 
     def close(self) -> None:
